@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.20)
+project(midair VERSION 0.1.0 DESCRIPTION "Projectile flight under gravity and quadratic drag" LANGUAGES CXX)
+
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(MIDAIR_TOP_LEVEL ON)
+else()
+  set(MIDAIR_TOP_LEVEL OFF)
+endif()
+option(MIDAIR_BUILD_TOOLS "Build the midair command-line tool" ${MIDAIR_TOP_LEVEL})
+option(MIDAIR_BUILD_TESTS "Build the tests" ${MIDAIR_TOP_LEVEL})
+option(MIDAIR_WERROR "Treat compiler warnings as errors" ON)
+option(MIDAIR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+# Warnings for midair's own targets (never -ffast-math: it breaks NaN handling).
+add_library(midair_warnings INTERFACE)
+target_compile_options(midair_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${MIDAIR_WERROR}>:-Werror>)
+if(MIDAIR_SANITIZE)
+  target_compile_options(midair_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(midair_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+configure_file(include/midair/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/midair/version.hpp @ONLY)
+
+add_library(midair
+  src/analytic.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
+  src/model.cpp src/parabolic.cpp src/rk4.cpp)
+add_library(midair::midair ALIAS midair)
+target_include_directories(midair PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(midair PUBLIC cxx_std_20)
+target_link_libraries(midair PRIVATE fmt::fmt Boost::headers $<BUILD_INTERFACE:midair_warnings>)
+set_target_properties(midair PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(MIDAIR_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(MIDAIR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# install + export: find_package(midair CONFIG) gives midair::midair
+include(CMakePackageConfigHelpers)
+install(TARGETS midair EXPORT midairTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/midair DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/midair/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/midair)
+install(EXPORT midairTargets NAMESPACE midair:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/midair)
+configure_package_config_file(cmake/midairConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/midairConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/midair)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/midairConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/midairConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/midairConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/midair)

@@ -1,0 +1,34 @@
+// midair/error.hpp -- the one exception type midair throws for invalid input.
+//
+// Error policy (docs/errors.md has the full page):
+//  * The scalar API (solve(), AnalyticLaunch, ExactLaunch, ...) validates every input.
+//    Anything outside the documented domain, NaN and infinity included, throws
+//    midair::invalid_input. A valid input never yields NaN.
+//  * invalid_input carries the parameter name, the value received and the valid range, so
+//    that a caller (the command-line tool, for instance) can report it in one line.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace midair {
+
+class invalid_input : public std::invalid_argument {
+public:
+    invalid_input(std::string parameter, std::string value, std::string valid_range);
+
+    /// The parameter's name as in the API ("v0", "angle", "k", "g", "step", ...).
+    const std::string& parameter() const noexcept { return parameter_; }
+    /// The value received, as text.
+    const std::string& value() const noexcept { return value_; }
+    /// The valid range, as text ("a finite number > 0 (m/s)").
+    const std::string& valid_range() const noexcept { return valid_range_; }
+
+private:
+    std::string parameter_, value_, valid_range_;
+};
+
+/// Format a double the way error messages show it (shortest round-trip form; nan, inf).
+std::string format_value(double v);
+
+}  // namespace midair

@@ -1,0 +1,52 @@
+// midair/exact.hpp -- the exact solution of system (1) of the paper.
+//
+// Method: the angle theta of the velocity is the independent variable. The speed V(theta)
+// is explicit, formula (2), and x, y, t are the quadratures (3):
+//   x = (1/g) int V^2 dtheta,  y = (1/g) int V^2 tan(theta) dtheta,  t = (1/g) int V/cos(theta) dtheta
+// from theta to theta0. They are evaluated by adaptive Gauss-Kronrod quadrature
+// (Boost.Math), on intervals split geometrically where the integrand has a boundary layer
+// (large p = k V0^2 near theta0, and theta0 near 90 deg). The impact angle solves
+// y(theta_d) = 0 by bracketed Newton iteration (Boost.Math), with dy/dtheta =
+// -V^2 tan(theta)/g; the asymptote is x(-90 deg), by tanh-sinh quadrature.
+// The vertical throw (theta0 = 90) and k = 0 have closed forms, used there.
+//
+// Accuracy: relative error below 1e-10 on L, x_a, H, T, t_a, theta_d and below 1e-8 on
+// x_as against a 30-digit mpmath solution (tests/data/exact_reference.csv), over the
+// domain of midair/launch.hpp; docs/accuracy.md has the measured table.
+//
+// Trajectory points at given times are integrated with Boost.Odeint (Dormand-Prince 5(4),
+// relative and absolute tolerance 1e-12) in Cartesian form, equivalent to (1).
+#pragma once
+
+#include <vector>
+
+#include "midair/characteristics.hpp"
+#include "midair/launch.hpp"
+
+namespace midair {
+
+/// A point of a trajectory: time, position, velocity (SI units).
+struct State {
+    double t = 0, x = 0, y = 0, vx = 0, vy = 0;
+};
+
+class ExactLaunch {
+public:
+    /// Throws midair::invalid_input for an input outside the domain.
+    explicit ExactLaunch(const Launch& launch);
+
+    const Launch& launch() const noexcept { return launch_; }
+    const Characteristics& characteristics() const noexcept { return result_; }
+
+    /// n >= 2 points equally spaced in time from launch (t = 0) to impact (t = T).
+    std::vector<State> sample(int n) const;
+
+private:
+    Launch launch_;
+    Characteristics result_;
+};
+
+/// Shorthand for ExactLaunch(launch).characteristics().
+Characteristics solve_exact(const Launch& launch);
+
+}  // namespace midair

@@ -1,0 +1,13 @@
+// midair/midair.hpp -- everything: projectile flight under gravity and quadratic drag.
+#pragma once
+
+#include "midair/analytic.hpp"
+#include "midair/characteristics.hpp"
+#include "midair/drag.hpp"
+#include "midair/error.hpp"
+#include "midair/exact.hpp"
+#include "midair/launch.hpp"
+#include "midair/model.hpp"
+#include "midair/parabolic.hpp"
+#include "midair/rk4.hpp"
+#include "midair/version.hpp"

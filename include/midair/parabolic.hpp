@@ -1,0 +1,15 @@
+// midair/parabolic.hpp -- the theory without drag, formulas (10) of the paper.
+//
+// H = V0^2 sin^2(theta0) / (2 g), L = V0^2 sin(2 theta0) / g, T = 2 V0 sin(theta0) / g,
+// x_a = L/2, t_a = T/2, theta_d = -theta0, no asymptote. The drag constant k is ignored.
+#pragma once
+
+#include "midair/characteristics.hpp"
+#include "midair/launch.hpp"
+
+namespace midair {
+
+/// Throws midair::invalid_input for an input outside the domain.
+Characteristics solve_parabolic(const Launch& launch);
+
+}  // namespace midair

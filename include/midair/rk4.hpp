@@ -1,0 +1,30 @@
+// midair/rk4.hpp -- the paper's own numerical method: classical fourth-order Runge-Kutta
+// with a fixed time step on the equations of motion (1).
+//
+// The equations are integrated in their Cartesian form, dvx/dt = -g k V vx,
+// dvy/dt = -g - g k V vy (the same system as (1), without its singularity at V = 0 of a
+// vertical throw). The apex (vy = 0) and the impact (y = 0) are located inside their step
+// by cubic Hermite interpolation from the states and derivatives at both ends of the step;
+// the asymptote is x + vx / (g sqrt(k)) once that tail is below 1e-12 of x (late in the
+// flight vx decays like exp(-g sqrt(k) t)).
+//
+// Accuracy is that of the step: about 1e-8 relative in L at the default 1 ms for the
+// paper's balls (docs/accuracy.md), enough to reproduce the "num. value" column of
+// Table 1 wherever that column is right.
+#pragma once
+
+#include <vector>
+
+#include "midair/characteristics.hpp"
+#include "midair/exact.hpp"
+#include "midair/launch.hpp"
+
+namespace midair {
+
+/// Throws midair::invalid_input for an input outside the domain or a step outside (0, 1] s.
+Characteristics solve_rk4(const Launch& launch, double step = 1e-3);
+
+/// n >= 2 points equally spaced in time from launch to the rk4 model's impact.
+std::vector<State> sample_rk4(const Launch& launch, int n, double step = 1e-3);
+
+}  // namespace midair

@@ -1,0 +1,244 @@
+#!/usr/bin/python3
+"""High-precision reference data for midair's tests (mpmath, Debian python3-mpmath).
+
+Regenerate with:
+    /usr/bin/python3 scripts/gen_reference.py analytic > tests/data/analytic_reference.csv
+    /usr/bin/python3 scripts/gen_reference.py exact    > tests/data/exact_reference.csv
+
+Two independent references, neither shares code with the C++ library:
+
+* analytic: the paper's formulas (4)-(8) evaluated *exactly as printed* in complex
+  arithmetic (mpmath mpc) at 80 significant digits, so that the imaginary square roots b3,
+  b4, d2 are taken literally and the cancellations of the printed form (k -> 0) are
+  harmless. arccot(w/b)/b is read as arctan(b/w)/b (notes, section 1).
+* exact: the exact solution of system (1) from V(theta) (2) and the quadratures (3),
+  mpmath tanh-sinh quadrature at 30 digits, the impact angle by a bracketed root solve.
+
+Every input is a double (printed with 17 significant digits), so the C++ code sees
+exactly the input that was used here. Angles are in degrees, converted at full precision.
+Categories (column `category`): table1, random, small_angle, large_angle, tiny_p, huge_p,
+branch_b4 (4 b1 b2 = 1, where b4 switches between real and imaginary), branch_d2
+(4 d0 d1 = 1), near88 (theta1 = 89 deg, where beta2 of (7) is 0/0 and has a limit),
+k_zero (parabola), vertical.
+"""
+import random
+import sys
+
+from mpmath import mp, mpf, mpc, pi, sin, cos, tan, cot, log, sqrt, atan, acos, quad, findroot
+
+G = 9.81
+COLS = ["range", "apex_x", "max_height", "flight_time", "ascent_time", "impact_angle", "asymptote_x"]
+
+
+def d(x):
+    """Round to the nearest double (as the C++ side will see the input)."""
+    return float(x)
+
+
+# ---------------------------------------------------------------- analytic, as printed
+def f_of(th):
+    return sin(th) / cos(th) ** 2 + log(tan(th / 2 + pi / 4))
+
+
+def analytic_printed(V0, deg, k, g):
+    V0, k, g = mpf(V0), mpf(k), mpf(g)
+    th0 = mpf(deg) * pi / 180
+    if k == 0:  # the formulas divide by k; their k -> 0 limit is the parabola (10)
+        return parabolic(V0, deg, g)
+    a1 = 2 * cot(th0) * log(tan(th0 / 2 + pi / 4))
+    a2 = 1 / sin(th0) - a1 * cot(th0) / 2
+    b1 = (1 + k * V0**2 * sin(th0)) / (a1 * k * V0**2 * cos(th0) ** 2) + tan(th0) / 2
+    b2 = a2 / a1
+    b3 = sqrt(mpc(-1 - 4 * b1 * b2))
+    b4 = sqrt(mpc(-1 + 4 * b1 * b2))
+    lam1 = sqrt(1 - tan(th0) / b1 * (1 + b2 * tan(th0)))
+    xa = 2 / (g * k * a1 * b3) * mp.atan(b3 / (2 * b1 * cot(th0) - 1))
+    H = -log(lam1) / (g * k * a2) - xa / (2 * b2)
+    ta = 1 / (g * sqrt(k * a2)) * acos((1 + 2 * b2 * tan(th0) + 4 * b1 * b2 * lam1) / (1 + 4 * b1 * b2))
+    th1 = th0 / 2 + pi / 4
+    x1 = xa + 2 / (g * k * a1 * b4) * mp.atan(b4 / (1 + 2 * b1 * cot(th1)))
+    y1 = H + (x1 - xa) / (2 * b2) - 1 / (2 * g * k * a2) * log(abs((b1 + tan(th1) + b2 * tan(th1) ** 2) / b1))
+    lam2 = xa / x1
+    lam3 = H / y1
+    L = x1 * (1 + (lam2 - 1) ** 2 / (lam3 - 1))
+    t89 = mpf(89) * pi / 180
+    be2 = (f_of(t89) - f_of(th1)) / (tan(t89) - tan(th1)) ** 2 - 2 / (cos(th1) * (tan(t89) - tan(th1)))
+    be1 = 2 * (1 - be2 * sin(th1)) / cos(th1)
+    be0 = be1 * tan(th1) + be2 * tan(th1) ** 2 - f_of(th1)
+    d0 = (b1 * a1 - be0) / be1
+    d1 = be2 / be1
+    d2 = sqrt(mpc(4 * d0 * d1 - 1))
+    xas = x1 + 2 / (g * k * be1 * d2) * mp.atan(d2 / (1 + 2 * d1 * tan(th1)))
+    T = 2 * sqrt(2 * H / g)
+    thd = -mp.atan(H * L / (L - xa) ** 2)
+    out = [L, xa, H, T, ta, thd * 180 / pi, xas]
+    if deg == 90:  # cos(pi/2) is ~1e-80 here, not 0: the lengths' limit is exactly 0
+        out = [mpf(0), mpf(0), H, T, ta, thd * 180 / pi, mpf(0)]
+    res = []
+    for v in out:
+        v = mpc(v)
+        assert abs(v.imag) <= mpf(10) ** (-mp.dps + 15) * (1 + abs(v.real)), (V0, deg, k, v)
+        res.append(v.real)
+    return res
+
+
+def parabolic(V0, deg, g):
+    th0 = mpf(deg) * pi / 180
+    H = V0**2 * sin(th0) ** 2 / (2 * g)
+    L = V0**2 * sin(2 * th0) / g
+    T = 2 * V0 * sin(th0) / g
+    if deg == 90:
+        L = mpf(0)
+    return [L, L / 2, H, T, T / 2, -mpf(deg), None]
+
+
+def b4sq_and_d2sq(V0, deg, k, g):
+    """4 b1 b2 - 1 and 4 d0 d1 - 1 as printed (for locating the branch switches)."""
+    V0, k = mpf(V0), mpf(k)
+    th0 = mpf(deg) * pi / 180
+    a1 = 2 * cot(th0) * log(tan(th0 / 2 + pi / 4))
+    a2 = 1 / sin(th0) - a1 * cot(th0) / 2
+    b1 = (1 + k * V0**2 * sin(th0)) / (a1 * k * V0**2 * cos(th0) ** 2) + tan(th0) / 2
+    b2 = a2 / a1
+    th1 = th0 / 2 + pi / 4
+    t89 = mpf(89) * pi / 180
+    be2 = (f_of(t89) - f_of(th1)) / (tan(t89) - tan(th1)) ** 2 - 2 / (cos(th1) * (tan(t89) - tan(th1)))
+    be1 = 2 * (1 - be2 * sin(th1)) / cos(th1)
+    be0 = be1 * tan(th1) + be2 * tan(th1) ** 2 - f_of(th1)
+    d0 = (b1 * a1 - be0) / be1
+    d1 = be2 / be1
+    return 4 * b1 * b2 - 1, 4 * d0 * d1 - 1
+
+
+# ---------------------------------------------------------------- exact, by quadrature
+def exact(V0, deg, k, g):
+    V0, k, g = mpf(V0), mpf(k), mpf(g)
+    if k == 0:
+        return parabolic(V0, deg, g)
+    if deg == 90:  # vertical throw, closed forms (notes, section 3)
+        p = k * V0**2
+        ta = atan(sqrt(p)) / (g * sqrt(k))
+        H = log(1 + p) / (2 * g * k)
+        td = mp.asinh(sqrt(p)) / (g * sqrt(k))
+        return [mpf(0), mpf(0), H, ta + td, ta, mpf(-90), mpf(0)]
+    th0 = mpf(deg) * pi / 180
+    c0 = cos(th0)
+    c = k * V0**2 * c0**2
+    f0 = f_of(th0)
+
+    def V2(th):
+        return V0**2 * c0**2 / (cos(th) ** 2 * (1 + c * (f0 - f_of(th))))
+
+    def V(th):
+        return sqrt(V2(th))
+
+    # points that resolve the boundary layer near theta0 when p = k V0^2 is large
+    ups = [mpf(0)] + [th0 * (1 - mpf(10) ** (-j)) for j in range(1, 12)] + [th0]
+
+    def Q(fn, pts):
+        return quad(fn, pts)
+
+    xa = Q(lambda th: V2(th), ups) / g
+    H = Q(lambda th: V2(th) * tan(th), ups) / g
+    ta = Q(lambda th: V(th) / cos(th), ups) / g
+
+    def ydesc(th):  # y at angle th < 0
+        return H - quad(lambda s: -V2(s) * tan(s), [th, 0]) / g
+
+    lo, hi = -pi / 2 + mpf(10) ** -12, mpf(0)
+    # bisection to a small bracket, then a secant polish
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        if ydesc(mid) > 0:
+            hi = mid
+        else:
+            lo = mid
+    thd = findroot(ydesc, (lo, hi), solver="anderson", tol=mpf(10) ** (-2 * mp.dps + 10))
+    L = xa + quad(lambda s: V2(s), [thd, 0]) / g
+    T = ta + quad(lambda s: V(s) / cos(s), [thd, 0]) / g
+    xas = xa + quad(lambda s: V2(s), [-pi / 2, thd, 0]) / g
+    return [L, xa, H, T, ta, thd * 180 / pi, xas]
+
+
+def bisect(fn, lo, hi, n=200):
+    flo = fn(lo)
+    assert flo * fn(hi) < 0
+    for _ in range(n):
+        mid = (lo + hi) / 2
+        fm = fn(mid)
+        if (fm < 0) == (flo < 0):
+            lo, flo = mid, fm
+        else:
+            hi = mid
+    return (lo + hi) / 2
+
+
+# ---------------------------------------------------------------- cases
+def cases(kind):
+    rnd = random.Random(20261214)
+    out = []
+    # baseball, shuttlecock, tennis with the paper's printed k (its Table 1 uses these)
+    paper = [(55.0, 0.000625), (80.0, 0.022), (70.0, 0.002)]
+    for V0, k in paper:
+        for a in (20.0, 45.0, 70.0):
+            out.append(("table1", V0, a, k))
+    out.append(("tiny_p", 80.0, 45.0, 1e-13))  # the paper's own k -> 0 check
+    n_random = 120 if kind == "analytic" else 40
+    for _ in range(n_random):
+        a = rnd.uniform(0.5, 89.5)
+        p = 10 ** rnd.uniform(-4, 3)
+        V0 = 10 ** rnd.uniform(0, 2.5)
+        out.append(("random", V0, a, p / V0**2))
+    for a in (1e-4, 0.01, 0.1, 1.0, 3.0):
+        for p in (1e-6, 1e-2, 1.0, 30.0, 1e3):
+            out.append(("small_angle", 50.0, a, p / 2500))
+    for a in (85.0, 87.0, 89.0, 89.9, 89.999, 89.99999):
+        for p in (1e-6, 1e-2, 1.0, 30.0, 1e3):
+            out.append(("large_angle", 50.0, a, p / 2500))
+    for a in (5.0, 30.0, 60.0, 89.0):
+        for p in (1e-16, 1e-13, 1e-10, 1e-8, 1e-6):
+            out.append(("tiny_p", 30.0, a, p / 900))
+    for a in (5.0, 30.0, 60.0, 85.0):
+        for p in (1e4, 1e5, 1e6) if kind == "analytic" else (1e4, 1e5):
+            out.append(("huge_p", 100.0, a, p / 1e4))
+    if kind == "analytic":
+        for a in (88.0 - 1e-3, 88.0 - 1e-6, 88.0 + 1e-6, 88.0 + 1e-3, 87.9, 88.1):
+            for p in (1e-3, 1.0, 30.0):
+                out.append(("near88", 40.0, a, p / 1600))
+        # where 4 b1 b2 = 1 (b4 = 0): solve for the angle at given p, then step off it
+        for p in (0.3, 1.0, 3.0, 10.0, 100.0):
+            k = p / 2500
+            a0 = bisect(lambda a: b4sq_and_d2sq(50, a, k, G)[0], mpf(1), mpf(85))
+            for da in (-1e-3, -1e-7, 0.0, 1e-7, 1e-3):
+                out.append(("branch_b4", 50.0, d(a0 + da), k))
+        for a in (1.0, 5.0, 20.0, 45.0, 70.0, 85.0):
+            # 4 d0 d1 - 1 as a function of p: find its zero if there is one on the sweep
+            ps = [10 ** (e / 4) for e in range(-24, 25)]
+            vals = [b4sq_and_d2sq(50, a, p / 2500, G)[1] for p in ps]
+            for i in range(len(ps) - 1):
+                if vals[i] * vals[i + 1] < 0:
+                    p0 = bisect(lambda p: b4sq_and_d2sq(50, a, p / 2500, G)[1], mpf(ps[i]), mpf(ps[i + 1]))
+                    for r in (1 - 1e-3, 1 - 1e-7, 1.0, 1 + 1e-7, 1 + 1e-3):
+                        out.append(("branch_d2", 50.0, a, d(p0 * r / 2500)))
+    for a in (10.0, 45.0, 90.0):
+        out.append(("k_zero", 30.0, a, 0.0))
+    for p in (1e-6, 1e-2, 1.0, 30.0, 1e3):
+        out.append(("vertical", 50.0, 90.0, p / 2500))
+    return [(cat, d(V0), d(a), d(k)) for cat, V0, a, k in out]
+
+
+def main():
+    kind = sys.argv[1] if len(sys.argv) > 1 else "analytic"
+    mp.dps = 80 if kind == "analytic" else 30
+    fn = analytic_printed if kind == "analytic" else exact
+    print(f"# midair {kind} reference: generated by `/usr/bin/python3 scripts/gen_reference.py {kind}`")
+    print(f"# mpmath {mp.dps} digits; g = {G}; angles in degrees; empty asymptote_x = none (k = 0)")
+    print("category,v0,angle,k,g," + ",".join(COLS))
+    for cat, V0, a, k in cases(kind):
+        vals = fn(V0, a, k, G)
+        cells = [mp.nstr(v, 25) if v is not None else "" for v in vals]
+        print(f"{cat},{V0!r},{a!r},{k!r},{G!r}," + ",".join(cells), flush=True)
+
+
+if __name__ == "__main__":
+    main()

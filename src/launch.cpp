@@ -1,0 +1,30 @@
+#include "midair/launch.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "midair/error.hpp"
+
+namespace midair {
+namespace {
+
+void require(bool ok, const char* name, double value, const char* range) {
+    if (!ok) throw invalid_input(name, format_value(value), range);
+}
+
+}  // namespace
+
+void validate(const Launch& l) {
+    // Comparisons are written so that NaN fails them.
+    require(l.v0 > 0 && l.v0 <= 1e6, "v0", l.v0, "a finite number in (0, 1e6] (m/s)");
+    require(l.angle_deg > 0 && l.angle_deg <= 90, "angle", l.angle_deg, "a number in (0, 90] (degrees)");
+    require(l.k >= 0 && std::isfinite(l.k), "k", l.k, "a finite number >= 0 (s^2/m^2)");
+    require(l.g > 0 && l.g <= 1e4, "g", l.g, "a finite number in (0, 1e4] (m/s^2)");
+    double p = l.k * l.v0 * l.v0;
+    if (!(p <= max_drag_parameter))
+        throw invalid_input("k", format_value(l.k),
+                            fmt::format("such that k v0^2 <= {:g} (here k v0^2 = {:g})", max_drag_parameter, p));
+}
+
+}  // namespace midair

@@ -1,0 +1,34 @@
+#include "midair/model.hpp"
+
+#include <array>
+
+#include "midair/analytic.hpp"
+#include "midair/exact.hpp"
+#include "midair/parabolic.hpp"
+#include "midair/rk4.hpp"
+
+namespace midair {
+
+namespace {
+constexpr std::array<std::string_view, 4> names{"analytic", "exact", "rk4", "parabolic"};
+}
+
+std::string_view to_string(Model m) { return names[static_cast<int>(m)]; }
+
+std::optional<Model> parse_model(std::string_view name) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return static_cast<Model>(i);
+    return std::nullopt;
+}
+
+Characteristics solve(const Launch& launch, Model model, const SolveOptions& options) {
+    switch (model) {
+        case Model::analytic: return solve_analytic(launch);
+        case Model::exact: return solve_exact(launch);
+        case Model::rk4: return solve_rk4(launch, options.rk4_step);
+        case Model::parabolic: return solve_parabolic(launch);
+    }
+    return solve_analytic(launch);  // unreachable: every enumerator is handled above
+}
+
+}  // namespace midair

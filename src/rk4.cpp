@@ -1,0 +1,137 @@
+#include "midair/rk4.hpp"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "angles.hpp"
+#include "midair/error.hpp"
+
+namespace midair {
+namespace {
+
+using Y = std::array<double, 4>;  // x, y, vx, vy
+
+struct System {
+    double g, k;
+    Y operator()(const Y& s) const {
+        double V = std::hypot(s[2], s[3]);
+        return {s[2], s[3], -g * k * V * s[2], -g - g * k * V * s[3]};
+    }
+};
+
+Y axpy(const Y& a, double h, const Y& b) { return {a[0] + h * b[0], a[1] + h * b[1], a[2] + h * b[2], a[3] + h * b[3]}; }
+
+Y rk4_step(const System& f, const Y& s, double h) {
+    Y k1 = f(s), k2 = f(axpy(s, h / 2, k1)), k3 = f(axpy(s, h / 2, k2)), k4 = f(axpy(s, h, k3));
+    Y out;
+    for (int i = 0; i < 4; ++i) out[i] = s[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    return out;
+}
+
+/// Cubic Hermite interpolation of component i over a step of length h at fraction tau.
+double hermite(const Y& a, const Y& da, const Y& b, const Y& db, int i, double h, double tau) {
+    double t2 = tau * tau, t3 = t2 * tau;
+    return (2 * t3 - 3 * t2 + 1) * a[i] + (t3 - 2 * t2 + tau) * h * da[i] + (-2 * t3 + 3 * t2) * b[i] +
+           (t3 - t2) * h * db[i];
+}
+double hermite_d(const Y& a, const Y& da, const Y& b, const Y& db, int i, double h, double tau) {
+    double t2 = tau * tau;
+    return ((6 * t2 - 6 * tau) * a[i] + (3 * t2 - 4 * tau + 1) * h * da[i] + (-6 * t2 + 6 * tau) * b[i] +
+            (3 * t2 - 2 * tau) * h * db[i]) / h;
+}
+
+/// Fraction of the step where component i of the Hermite cubic crosses zero (it changes
+/// sign over the step): bisection to a bracket, then Newton, both on the cubic.
+double crossing(const Y& a, const Y& da, const Y& b, const Y& db, int i, double h) {
+    double lo = 0, hi = 1;
+    double flo = a[i];
+    for (int it = 0; it < 30; ++it) {
+        double mid = 0.5 * (lo + hi), fm = hermite(a, da, b, db, i, h, mid);
+        if ((fm > 0) == (flo > 0)) lo = mid, flo = fm; else hi = mid;
+    }
+    double tau = 0.5 * (lo + hi);
+    for (int it = 0; it < 3; ++it) {
+        double d = hermite_d(a, da, b, db, i, h, tau) * h;
+        if (d == 0) break;
+        tau -= hermite(a, da, b, db, i, h, tau) / d;
+    }
+    return tau;
+}
+
+void check_step(double step) {
+    if (!(step > 0 && step <= 1)) throw invalid_input("step", format_value(step), "a number in (0, 1] (s)");
+}
+
+Y initial(const Launch& l) {
+    auto [s0, c0] = detail::sincos_deg(l.angle_deg);
+    return {0, 0, l.v0 * c0, l.v0 * s0};
+}
+
+constexpr double rad2deg = 180 / std::numbers::pi;
+
+}  // namespace
+
+Characteristics solve_rk4(const Launch& launch, double h) {
+    validate(launch);
+    check_step(h);
+    const System f{launch.g, launch.k};
+    Characteristics r;
+    r.model = Model::rk4;
+    Y s = initial(launch);
+    double t = 0;
+    bool apex = false;
+    // generous cap on the number of steps: 1e8 (the flight time of the domain's slowest
+    // launches is far below 1e5 s at the finest allowed steps of interest)
+    for (long n = 0; n < 100000000; ++n) {
+        Y ds = f(s);
+        Y s1 = rk4_step(f, s, h);
+        Y ds1 = f(s1);
+        if (!apex && s1[3] <= 0) {
+            double tau = crossing(s, ds, s1, ds1, 3, h);
+            r.ascent_time = t + tau * h;
+            r.apex_x = hermite(s, ds, s1, ds1, 0, h, tau);
+            r.max_height = hermite(s, ds, s1, ds1, 1, h, tau);
+            apex = true;
+        }
+        if (apex && s1[1] <= 0) {
+            double tau = crossing(s, ds, s1, ds1, 1, h);
+            r.flight_time = t + tau * h;
+            r.range = hermite(s, ds, s1, ds1, 0, h, tau);
+            double vx = hermite(s, ds, s1, ds1, 2, h, tau), vy = hermite(s, ds, s1, ds1, 3, h, tau);
+            r.impact_angle = std::atan2(vy, vx) * rad2deg;
+            break;
+        }
+        s = s1;
+        t += h;
+    }
+    if (launch.k == 0) return r;
+    // asymptote: continue until the remaining drift vx / (g sqrt k) is below 1e-12 of x
+    const double rate = launch.g * std::sqrt(launch.k);
+    for (long n = 0; n < 100000000; ++n) {
+        double tail = s[2] / rate;
+        if (tail <= 1e-12 * std::fabs(s[0]) || s[2] <= 0) break;
+        s = rk4_step(f, s, h);
+    }
+    r.asymptote_x = s[0] + s[2] / rate;
+    return r;
+}
+
+std::vector<State> sample_rk4(const Launch& launch, int n, double h) {
+    if (n < 2) throw invalid_input("points", std::to_string(n), "an integer >= 2");
+    const Characteristics c = solve_rk4(launch, h);
+    const System f{launch.g, launch.k};
+    std::vector<State> out;
+    out.reserve(n);
+    Y s = initial(launch);
+    double t = 0;
+    for (int i = 0; i < n; ++i) {
+        double ti = c.flight_time * i / (n - 1);
+        while (t + h <= ti) s = rk4_step(f, s, h), t += h;
+        Y si = ti > t ? rk4_step(f, s, ti - t) : s;  // a partial step off the grid
+        out.push_back({ti, si[0], si[1], si[2], si[3]});
+    }
+    return out;
+}
+
+}  // namespace midair
