@@ -38,7 +38,7 @@ target_include_directories(midair PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(midair PUBLIC cxx_std_20)
-target_link_libraries(midair PRIVATE fmt::fmt Boost::headers $<BUILD_INTERFACE:midair_warnings>)
+target_link_libraries(midair PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:midair_warnings>)
 set_target_properties(midair PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(MIDAIR_BUILD_TOOLS)

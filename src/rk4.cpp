@@ -41,11 +41,11 @@ double hermite_d(const Y& a, const Y& da, const Y& b, const Y& db, int i, double
             (3 * t2 - 2 * tau) * h * db[i]) / h;
 }
 
-/// Fraction of the step where component i of the Hermite cubic crosses zero (it changes
-/// sign over the step): bisection to a bracket, then Newton, both on the cubic.
-double crossing(const Y& a, const Y& da, const Y& b, const Y& db, int i, double h) {
-    double lo = 0, hi = 1;
-    double flo = a[i];
+/// Fraction of the step, after fraction lo, where component i of the Hermite cubic crosses
+/// zero (it changes sign over [lo, 1]): bisection to a bracket, then Newton on the cubic.
+double crossing(const Y& a, const Y& da, const Y& b, const Y& db, int i, double h, double lo = 0) {
+    double hi = 1;
+    double flo = hermite(a, da, b, db, i, h, lo);
     for (int it = 0; it < 30; ++it) {
         double mid = 0.5 * (lo + hi), fm = hermite(a, da, b, db, i, h, mid);
         if ((fm > 0) == (flo > 0)) lo = mid, flo = fm; else hi = mid;
@@ -87,15 +87,16 @@ Characteristics solve_rk4(const Launch& launch, double h) {
         Y ds = f(s);
         Y s1 = rk4_step(f, s, h);
         Y ds1 = f(s1);
+        double tau_apex = 0;  // the impact is sought after the apex, also within one step
         if (!apex && s1[3] <= 0) {
-            double tau = crossing(s, ds, s1, ds1, 3, h);
+            double tau = tau_apex = crossing(s, ds, s1, ds1, 3, h);
             r.ascent_time = t + tau * h;
             r.apex_x = hermite(s, ds, s1, ds1, 0, h, tau);
             r.max_height = hermite(s, ds, s1, ds1, 1, h, tau);
             apex = true;
         }
         if (apex && s1[1] <= 0) {
-            double tau = crossing(s, ds, s1, ds1, 1, h);
+            double tau = crossing(s, ds, s1, ds1, 1, h, tau_apex);
             r.flight_time = t + tau * h;
             r.range = hermite(s, ds, s1, ds1, 0, h, tau);
             double vx = hermite(s, ds, s1, ds1, 2, h, tau), vy = hermite(s, ds, s1, ds1, 3, h, tau);

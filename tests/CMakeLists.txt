@@ -1,1 +1,24 @@
-# placeholder, replaced below
+find_package(GTest REQUIRED)
+find_package(nlohmann_json REQUIRED)
+include(GoogleTest)
+
+set(MIDAIR_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${MIDAIR_TEST_TMP})
+
+add_executable(midair_tests
+  test_analytic_reference.cpp test_exact_reference.cpp test_table1.cpp test_limits.cpp
+  test_validation.cpp)
+target_include_directories(midair_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(midair_tests PRIVATE MIDAIR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(midair_tests PRIVATE midair::midair GTest::gtest_main midair_warnings)
+gtest_discover_tests(midair_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(midair_cli_tests test_cli.cpp)
+target_compile_definitions(midair_cli_tests PRIVATE MIDAIR_BIN="$<TARGET_FILE:midair_cli>" MIDAIR_TEST_TMP="${MIDAIR_TEST_TMP}")
+target_link_libraries(midair_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json midair_warnings)
+add_dependencies(midair_cli_tests midair_cli)
+gtest_discover_tests(midair_cli_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME consumer_find_package
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/consumer-work)
+set_tests_properties(consumer_find_package PROPERTIES PASS_REGULAR_EXPRESSION "L = 137\\.03")

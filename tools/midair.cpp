@@ -448,6 +448,14 @@ int main(int argc, char** argv) {
     paper->footer("Examples:\n  midair paper\n  midair paper --format markdown > table1.md\n  midair paper --format json\n");
 
     std::string sub_name = "midair";
+    auto is_subcommand = [&](const std::string& name) {
+        for (auto* sc : app.get_subcommands({})) if (sc->check_name(name)) return true;
+        return false;
+    };
+    if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
+        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, paper (see 'midair --help')\n", argv[1]);
+        return 2;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

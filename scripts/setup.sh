@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Set up midair on Debian 12: install the Debian packages that are missing (apt-get, only
+# when something is missing, so it is safe to run twice), then configure and build in
+# build/. Run as root or as a user with sudo. Extra CMake arguments: MIDAIR_CMAKE_ARGS.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  cmake ninja-build g++ pkg-config        # build
+  libboost-dev                            # Boost.Math quadrature and roots, Boost.Odeint
+  libfmt-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev                            # tests
+  python3 python3-mpmath                  # scripts/gen_reference.py (reference data)
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# shellcheck disable=SC2086
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release ${MIDAIR_CMAKE_ARGS:-} >/dev/null
+cmake --build build -j"$(nproc)"

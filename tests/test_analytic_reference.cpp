@@ -1,0 +1,61 @@
+// The analytic model against an 80-digit mpmath evaluation of formulas (4)-(8) exactly as
+// printed, in complex arithmetic (tests/data/analytic_reference.csv; categories random,
+// small/large angles, tiny/huge p, the b4 branch switch, theta0 near 88 deg, k = 0, 90 deg).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "midair/analytic.hpp"
+#include "reference.hpp"
+
+namespace {
+
+using namespace midair;
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+// Tolerance: 256 eps (5.7e-14) relative. The contract is 1e-11; the rewritten
+// formulas measure at most 29 eps here (the inputs are exact doubles, so what remains is
+// the rounding of some 100 operations and of libm's sin/cos/log/atan, each within an ulp
+// or two); 256 eps leaves a factor of 8 for another libm. Lengths that vanish exactly at
+// theta0 = 90 deg are compared absolutely, against 256 eps times the scale V0^2/g.
+constexpr double tol = 256 * eps;
+
+TEST(AnalyticReference, EveryCaseEveryOutput) {
+    auto cases = test::read_reference("analytic_reference.csv");
+    ASSERT_GT(cases.size(), 200u);
+    double worst[7] = {};
+    int checked = 0;
+    for (const auto& c : cases) {
+        auto got = test::values(solve_analytic(c.launch));
+        for (int i = 0; i < 7; ++i) {
+            SCOPED_TRACE(c.category + " " + test::names[i] + " v0=" + std::to_string(c.launch.v0) +
+                         " angle=" + std::to_string(c.launch.angle_deg) + " k=" + std::to_string(c.launch.k));
+            ASSERT_EQ(got[i].has_value(), c.value[i].has_value());
+            if (!got[i]) continue;
+            double ref = *c.value[i], v = *got[i];
+            ASSERT_TRUE(std::isfinite(v));
+            double err = ref == 0 ? std::fabs(v) / (c.launch.v0 * c.launch.v0 / c.launch.g) : std::fabs(v / ref - 1);
+            EXPECT_LE(err, tol) << "got " << v << " reference " << ref;
+            worst[i] = std::max(worst[i], err);
+            ++checked;
+        }
+    }
+    for (int i = 0; i < 7; ++i) std::printf("analytic vs 80-digit formulas: worst %-12s %.2f eps\n", test::names[i], worst[i] / eps);
+    EXPECT_GT(checked, 1500);
+}
+
+// The paper's own k -> 0 check (section 4): V0 = 80 m/s, 45 deg, k = 1e-13, where the
+// formulas differ from the parabola by only ~5e-10 and a naive double evaluation of the
+// printed form loses up to 3e-7. The reference row is in the table; this names it.
+TEST(AnalyticReference, PaperTinyDragCheck) {
+    for (const auto& c : test::read_reference("analytic_reference.csv")) {
+        if (c.launch.k != 1e-13 || c.launch.v0 != 80) continue;
+        auto got = test::values(solve_analytic(c.launch));
+        for (int i = 0; i < 6; ++i) EXPECT_NEAR(*got[i] / *c.value[i], 1.0, 1e-11) << test::names[i];
+        return;
+    }
+    FAIL() << "k = 1e-13 case missing from the reference";
+}
+
+}  // namespace

@@ -1,0 +1,151 @@
+// The real midair binary: exit status, stdout and stderr for good and bad input.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct RunResult {
+    int status;
+    std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+RunResult run(const std::string& args) {
+    static int counter = 0;
+    std::string base = std::string(MIDAIR_TEST_TMP) + "/cli" + std::to_string(counter++);
+    std::string cmd = std::string(MIDAIR_BIN) + " " + args + " >" + base + ".out 2>" + base + ".err";
+    int rc = std::system(cmd.c_str());
+    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(base + ".out"), slurp(base + ".err")};
+}
+
+int lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+// Bad input: status 2, nothing on stdout, one line on stderr that names the option, shows
+// the value received and states the valid range (or the valid choices).
+void expect_usage_error(const std::string& args, const std::string& option, const std::string& value) {
+    SCOPED_TRACE(args);
+    RunResult r = run(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(value), std::string::npos) << r.err;
+}
+
+const std::string ok = "--v0 55 --angle 45 ";
+
+TEST(Cli, OutOfDomain) {
+    expect_usage_error("solve --v0 -5 --angle 45 --k 0.001", "--v0", "-5");
+    expect_usage_error("solve --v0 0 --angle 45 --k 0.001", "--v0", "(0, 1e6]");
+    expect_usage_error("solve --v0 55 --angle 0 --k 0.001", "--angle", "(0, 90]");
+    expect_usage_error("solve --v0 55 --angle 95 --k 0.001", "--angle", "95");
+    expect_usage_error("solve " + ok + "--k -0.1", "--k", ">= 0");
+    expect_usage_error("solve " + ok + "--k 0.001 --g 0", "--g", "(0, 1e4]");
+    expect_usage_error("solve " + ok + "--vterm 0", "--vterm", "> 0");
+    expect_usage_error("solve " + ok + "--mass 0.1 --diameter -1 --cd 0.5", "--diameter", "> 0");
+    expect_usage_error("solve " + ok + "--k 1e6", "--k", "k v0^2 <= 1e+08");
+    expect_usage_error("solve " + ok + "--k 0.001 --model rk4 --step 0", "--step", "(0, 1]");
+    expect_usage_error("trajectory " + ok + "--k 0.001 --points 1", "--points", "[2, 1000000]");
+}
+
+TEST(Cli, NanInfinityAndUnparsable) {
+    expect_usage_error("solve --v0 nan --angle 45 --k 0.001", "--v0", "nan");
+    expect_usage_error("solve --v0 inf --angle 45 --k 0.001", "--v0", "inf");
+    expect_usage_error("solve " + ok + "--k -inf", "--k", "-inf");
+    expect_usage_error("solve --v0 55 --angle 4x5 --k 0.001", "--angle", "4x5");
+    expect_usage_error("solve --v0 fast --angle 45 --k 0.001", "--v0", "not a number");
+    expect_usage_error("trajectory " + ok + "--k 0.001 --points 2.5", "--points", "2.5");
+}
+
+TEST(Cli, DragSpecificationErrors) {
+    expect_usage_error("solve " + ok + "--ball cricket", "--ball", "baseball, tennis, shuttlecock");
+    expect_usage_error("solve " + ok + "--k 0.001 --ball tennis", "--k", "--ball");
+    expect_usage_error("solve " + ok + "--vterm 30 --mass 0.1 --diameter 0.07 --cd 0.5", "--vterm", "not two");
+    expect_usage_error("solve " + ok + "--mass 0.1 --cd 0.5", "--diameter", "missing");
+    expect_usage_error("solve " + ok, "drag", "--k");
+    expect_usage_error("solve " + ok + "--k 0.001 --rho 1.2", "--rho", "1.2");
+}
+
+TEST(Cli, ChoicesAndUnknownOptions) {
+    expect_usage_error("solve " + ok + "--k 0.001 --model magic", "--model", "analytic, exact, rk4, parabolic");
+    expect_usage_error("solve " + ok + "--k 0.001 --format xml", "--format", "text, json");
+    expect_usage_error("paper --format pdf", "--format", "markdown");
+    expect_usage_error("solve " + ok + "--k 0.001 --bogus 3", "--bogus", "--help");
+    expect_usage_error("solve --angle 45 --k 0.001", "--v0", "required");
+    expect_usage_error("fly", "fly", "--help");
+}
+
+TEST(Cli, SolveJsonKeysAndRoundTrip) {
+    RunResult r = run("solve --v0 55 --angle 45 --ball baseball --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    auto j = nlohmann::json::parse(r.out);
+    for (const char* key : {"model", "range", "apex_x", "max_height", "flight_time", "ascent_time", "impact_angle", "asymptote_x", "input"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["model"], "analytic");
+    EXPECT_EQ(j["input"]["v0"], 55.0);
+    EXPECT_EQ(j["input"]["angle"], 45.0);
+    EXPECT_EQ(j["input"]["k"], 0.000625);
+    EXPECT_EQ(j["input"]["g"], 9.81);
+    EXPECT_NEAR(j["range"].get<double>(), 137.04, 0.01);  // Table 1, printed analytic value
+    // k = 0: no asymptote, JSON null
+    RunResult z = run("solve --v0 55 --angle 45 --k 0 --format json");
+    ASSERT_EQ(z.status, 0);
+    EXPECT_TRUE(nlohmann::json::parse(z.out)["asymptote_x"].is_null());
+}
+
+TEST(Cli, TextOutputsAndOtherSubcommands) {
+    RunResult s = run("solve --v0 80 --angle 45 --ball shuttlecock --model exact");
+    ASSERT_EQ(s.status, 0);
+    EXPECT_TRUE(std::regex_search(s.out, std::regex(R"(range\s+L\s+12\.5413\d* m)"))) << s.out;
+    RunResult c = run("compare --v0 80 --angle 45 --ball shuttlecock --format json");
+    ASSERT_EQ(c.status, 0);
+    auto cj = nlohmann::json::parse(c.out);
+    double a = cj["analytic"]["range"], e = cj["exact"]["range"], pct = cj["error_percent"]["range"];
+    EXPECT_NEAR(pct, 100 * (a - e) / e, 1e-9);
+    RunResult t = run("trajectory --v0 55 --angle 45 --ball baseball --points 5");
+    ASSERT_EQ(t.status, 0);
+    EXPECT_EQ(t.out.substr(0, 4), "x,y\n");
+    EXPECT_EQ(lines(t.out), 6);
+    RunResult te = run("trajectory --v0 55 --angle 45 --ball baseball --model exact --points 3");
+    EXPECT_EQ(te.out.substr(0, 14), "t,x,y,vx,vy\n0,");
+    RunResult tt = run("trajectory --v0 55 --angle 45 --ball baseball --curve t --format json --points 3");
+    EXPECT_EQ(nlohmann::json::parse(tt.out)["columns"][0], "t");
+    RunResult h = run("solve --help");
+    EXPECT_EQ(h.status, 0);
+    EXPECT_NE(h.out.find("Examples:"), std::string::npos);
+    RunResult v = run("--version");
+    EXPECT_EQ(v.status, 0);
+    EXPECT_NE(v.out.find("midair "), std::string::npos);
+}
+
+TEST(Cli, PaperReproducesTable1) {
+    RunResult p = run("paper");
+    ASSERT_EQ(p.status, 0) << p.err;
+    EXPECT_NE(p.out.find("6 of 63 printed numeric values differ"), std::string::npos);
+    RunResult j = run("paper --format json");
+    auto pj = nlohmann::json::parse(j.out);
+    EXPECT_EQ(pj["table1"].size(), 63u);
+    EXPECT_EQ(pj["paper_numeric_off_count"], 6);
+    RunResult m = run("paper --format markdown");
+    EXPECT_NE(m.out.find("| quantity |"), std::string::npos);
+}
+
+}  // namespace

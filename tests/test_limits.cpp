@@ -1,0 +1,161 @@
+// Limits and closed forms: k = 0, k -> 0, theta0 = 90 deg, tiny angles; the trajectory
+// formulas (5) and (9); the rk4 and exact trajectories; the real-arithmetic helpers on both
+// sides of each branch switch.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <limits>
+
+#include "midair/midair.hpp"
+#include "reference.hpp"
+#include "series.hpp"
+
+namespace {
+
+using namespace midair;
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+void expect_rel(double got, double want, double tol, const char* what) {
+    EXPECT_LE(std::fabs(got - want), tol * std::fabs(want)) << what << ": got " << got << " want " << want;
+}
+
+// k = 0 exactly: every model but rk4 is the parabola to rounding; no asymptote.
+TEST(Limits, ZeroDragIsTheParabola) {
+    for (double angle : {0.5, 20.0, 45.0, 70.0, 89.5}) {
+        Launch l{30, angle, 0, 9.81};
+        auto p = solve_parabolic(l);
+        for (Model m : {Model::analytic, Model::exact}) {
+            auto c = solve(l, m);
+            // 64 eps: a few dozen roundings in the rewritten formulas at p = 0
+            auto vc = test::values(c), vp = test::values(p);
+            for (int i = 0; i < 6; ++i) expect_rel(*vc[i], *vp[i], 64 * eps, test::names[i]);
+            EXPECT_FALSE(c.asymptote_x.has_value());
+        }
+        auto r = solve_rk4(l);
+        EXPECT_FALSE(r.asymptote_x.has_value());
+        expect_rel(r.range, p.range, 1e-9, "rk4 range");  // RK4 is exact for a quadratic y(t) up to interpolation
+    }
+}
+
+// k -> 0 continuously: the analytic and exact models at tiny p approach the parabola
+// with a difference of order p (first-order drag correction), not of order 1e-8 noise.
+TEST(Limits, TinyDragApproachesParabola) {
+    for (double p : {1e-20, 1e-16, 1e-12}) {
+        Launch l{50, 37, p / 2500, 9.81};
+        auto par = solve_parabolic(l);
+        for (Model m : {Model::analytic, Model::exact}) {
+            auto c = solve(l, m);
+            // |relative difference| <= 10 p + 64 eps: the drag correction is ~p, plus rounding
+            expect_rel(c.range, par.range, 10 * p + 64 * eps, "range");
+            expect_rel(c.max_height, par.max_height, 10 * p + 64 * eps, "max_height");
+            expect_rel(c.flight_time, par.flight_time, 10 * p + 64 * eps, "flight_time");
+            ASSERT_TRUE(c.asymptote_x.has_value());
+            EXPECT_GT(*c.asymptote_x, 1e3 * c.range);  // the asymptote recedes like 1/sqrt(k)
+        }
+    }
+}
+
+// theta0 = 90 deg: the exact model is the vertical throw's closed forms (notes, section 3);
+// the analytic formulas' limit shares H and t_a, and both are continuous at 90.
+TEST(Limits, VerticalThrow) {
+    const double V0 = 40, k = 0.002, g = 9.81, p = k * V0 * V0;
+    auto e = solve_exact({V0, 90, k, g});
+    expect_rel(e.max_height, std::log(1 + p) / (2 * g * k), 4 * eps, "H");
+    expect_rel(e.ascent_time, std::atan(std::sqrt(p)) / (g * std::sqrt(k)), 4 * eps, "t_a");
+    expect_rel(e.flight_time, (std::atan(std::sqrt(p)) + std::asinh(std::sqrt(p))) / (g * std::sqrt(k)), 4 * eps, "T");
+    EXPECT_EQ(e.range, 0);
+    EXPECT_EQ(e.impact_angle, -90);
+    auto a = solve_analytic({V0, 90, k, g});
+    expect_rel(a.max_height, e.max_height, 4 * eps, "analytic H");
+    expect_rel(a.ascent_time, e.ascent_time, 4 * eps, "analytic t_a");
+    expect_rel(a.flight_time, 2 * std::sqrt(2 * a.max_height / g), 4 * eps, "analytic T by (8)");
+    // continuity: 1e-7 deg short of vertical differs by O(1e-9) relative at most
+    for (Model m : {Model::analytic, Model::exact}) {
+        auto at = solve({V0, 90, k, g}, m), near = solve({V0, 90 - 1e-7, k, g}, m);
+        expect_rel(near.max_height, at.max_height, 1e-9, "H near 90");
+        expect_rel(near.ascent_time, at.ascent_time, 1e-9, "t_a near 90");
+        expect_rel(near.flight_time, at.flight_time, 1e-9, "T near 90");
+        EXPECT_LT(near.range, 1e-6 * at.max_height);
+        EXPECT_NEAR(near.impact_angle, -90, 1e-5);
+    }
+}
+
+// Small angles: finite and close to the parabola when p is small.
+TEST(Limits, SmallAngles) {
+    for (double angle : {1e-6, 1e-2}) {
+        Launch l{30, angle, 1e-6, 9.81};
+        auto par = solve_parabolic(l);
+        for (Model m : {Model::analytic, Model::exact, Model::rk4}) {
+            auto c = solve(l, m);
+            for (auto v : test::values(c))
+                if (v) {
+                    EXPECT_TRUE(std::isfinite(*v));
+                }
+            expect_rel(c.range, par.range, 1e-3, "range");
+        }
+    }
+}
+
+// Formula (5) passes through (0, 0), (x_a, H), (L, 0); formula (9) through (t_a, H), (T, 0).
+TEST(Trajectory, AnalyticCurvesHitTheirDefiningPoints) {
+    AnalyticLaunch al({55, 45, 0.000625, 9.81});
+    const auto& c = al.characteristics();
+    EXPECT_EQ(al.height_at_x(0), 0);
+    EXPECT_NEAR(al.height_at_x(c.range), 0, 1e-12 * c.max_height);
+    expect_rel(al.height_at_x(c.apex_x), c.max_height, 4 * eps, "y(x_a)");
+    expect_rel(al.height_at_t(c.ascent_time), c.max_height, 4 * eps, "y(t_a)");
+    EXPECT_NEAR(al.height_at_t(c.flight_time), 0, 1e-12 * c.max_height);
+}
+
+// The exact trajectory (Odeint) ends at the exact model's impact and peaks at its apex.
+TEST(Trajectory, ExactSamplesAgreeWithQuadrature) {
+    Launch l{80, 45, 0.022, 9.81};
+    ExactLaunch e(l);
+    auto pts = e.sample(2001);
+    ASSERT_EQ(pts.size(), 2001u);
+    const auto& c = e.characteristics();
+    EXPECT_NEAR(pts.back().t, c.flight_time, 1e-12);
+    EXPECT_NEAR(pts.back().y, 0, 1e-9 * c.range);       // Odeint tolerance 1e-12, amplified by the flight
+    EXPECT_NEAR(pts.back().x, c.range, 1e-9 * c.range);
+    double ymax = 0;
+    for (auto& p : pts) ymax = std::max(ymax, p.y);
+    EXPECT_NEAR(ymax, c.max_height, 1e-5 * c.max_height);  // sampled, so the peak is between points
+    EXPECT_NEAR(std::atan2(pts.back().vy, pts.back().vx) * 180 / M_PI, c.impact_angle, 1e-7);
+}
+
+// rk4 converges to the exact solution at fourth order: halving the step divides the
+// error in L by about 16.
+TEST(Rk4, ConvergesAtFourthOrder) {
+    Launch l{80, 45, 0.022, 9.81};
+    double exact = solve_exact(l).range;
+    double e1 = std::fabs(solve_rk4(l, 0.02).range - exact);
+    double e2 = std::fabs(solve_rk4(l, 0.01).range - exact);
+    EXPECT_GT(e1 / e2, 10.0);
+    EXPECT_LT(e1 / e2, 24.0);
+    EXPECT_LT(std::fabs(solve_rk4(l).range / exact - 1), 1e-8);  // default step 1 ms
+    auto pts = sample_rk4(l, 11);
+    EXPECT_NEAR(pts.back().y, 0, 1e-6);
+}
+
+// The helper F(m) = arctan(sqrt m)/sqrt m (atanh for m < 0) against std::complex, on both
+// sides of its series switch at |m| = 1/16 and of the sign change at 0.
+TEST(Helpers, AtanRatioBothBranches) {
+    for (double m : {-0.9, -0.07, -0.0625, -0.05, -1e-9, 0.0, 1e-9, 0.05, 0.0625, 0.07, 3.0, 1e6}) {
+        std::complex<double> b = std::sqrt(std::complex<double>(m));
+        double want = m == 0 ? 1.0 : (std::atan(b) / b).real();
+        EXPECT_NEAR(detail::atan_ratio(m), want, 4 * eps * want) << m;
+    }
+}
+
+// The series for G[x, y] against the closed form where both are accurate.
+TEST(Helpers, LogDividedDifferenceSeries) {
+    auto G = [](double a) { return -std::log1p(-a) / a; };
+    for (auto [x, y] : {std::pair{0.2, -0.1}, {0.24, 0.1}, {-0.2, -0.05}, {0.1, -0.24}}) {
+        double want = (G(x) - G(y)) / (x - y);
+        double got = detail::log_dd_series(x + y, x * y, std::max(std::fabs(x), std::fabs(y)));
+        EXPECT_NEAR(got, want, 1e-14) << x << " " << y;
+    }
+}
+
+}  // namespace
