@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -114,7 +113,8 @@ TEST(Cli, SolveJsonKeysAndRoundTrip) {
 TEST(Cli, TextOutputsAndOtherSubcommands) {
     RunResult s = run("solve --v0 80 --angle 45 --ball shuttlecock --model exact");
     ASSERT_EQ(s.status, 0);
-    EXPECT_TRUE(std::regex_search(s.out, std::regex(R"(range\s+L\s+12\.5413\d* m)"))) << s.out;
+    // the range line: name, symbol, the exact value 12.54135 m to 7 digits, unit
+    EXPECT_NE(s.out.find("range           L              12.54135 m"), std::string::npos) << s.out;
     RunResult c = run("compare --v0 80 --angle 45 --ball shuttlecock --format json");
     ASSERT_EQ(c.status, 0);
     auto cj = nlohmann::json::parse(c.out);
