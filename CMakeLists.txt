@@ -61,3 +61,8 @@ configure_package_config_file(cmake/midairConfig.cmake.in ${CMAKE_CURRENT_BINARY
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/midairConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/midairConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/midairConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/midair)
+
+option(MIDAIR_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ${MIDAIR_TOP_LEVEL})
+if(MIDAIR_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

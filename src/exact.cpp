@@ -176,7 +176,7 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     const double T = t_a + descent(td_f, vd);
     // asymptote x(-90 deg) = L + (1/g) int_(phi_d)^(90 deg) V^2, by tanh-sinh in psi,
     // which copes with the endpoint psi = 0
-    boost::math::quadrature::tanh_sinh<double> ts;
+    static thread_local boost::math::quadrature::tanh_sinh<double> ts;  // abscissae computed once
     auto xas_f = [&](double psi) { return W2 / F.den_down_sc(std::cos(psi), std::sin(psi)); };
     const double psid = by_psi ? vd : pi / 2 - vd;
     const double xas = L + ts.integrate(xas_f, 0.0, psid, quad_tol) / g;

@@ -237,12 +237,12 @@ std::string run_compare(const ParsedLaunch& p, const std::string& format) {
         return j.dump(2) + "\n";
     }
     std::string out = fmt::format("input: {}\nerror = (analytic - exact) / |exact|\n\n", input_line(p));
-    out += fmt::format("  {:<16}{:<9}{:>14}{:>14}{:>11}\n", "quantity", "", "analytic", "exact", "error %");
+    out += fmt::format("  {:<16}{:<9}{:<5}{:>14}{:>14}{:>11}\n", "quantity", "", "unit", "analytic", "exact", "error %");
     for (int i = 0; i < 7; ++i) {
         auto va = value_of(a, i), ve = value_of(e, i);
-        out += fmt::format("  {:<16}{:<9}{:>14}{:>14}{:>11} {}\n", quantities[i].name, quantities[i].symbol,
+        out += fmt::format("  {:<16}{:<9}{:<5}{:>14}{:>14}{:>11}\n", quantities[i].name, quantities[i].symbol, quantities[i].unit,
                            va ? fmt_num(*va) : "none", ve ? fmt_num(*ve) : "none",
-                           err[i] ? fmt::format("{:+.3f}", *err[i]) : "-", quantities[i].unit);
+                           err[i] ? fmt::format("{:+.3f}", *err[i]) : "-");
     }
     return out;
 }

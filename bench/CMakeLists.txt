@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(midair_bench midair_bench.cpp)
+set_target_properties(midair_bench PROPERTIES OUTPUT_NAME midair-bench RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(midair_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(midair_bench PRIVATE midair::midair benchmark::benchmark midair_warnings)

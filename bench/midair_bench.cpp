@@ -1,0 +1,83 @@
+// midair-bench: cost per launch of each model (Google Benchmark). items_per_second is
+// launches per second. Run: build/midair-bench (docs/performance.md).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "midair/midair.hpp"
+
+namespace {
+
+// A fixed spread of launches over the paper's range of inputs (angles 5..85 deg, the three
+// balls' k at their speeds), so that no model is measured on a single lucky input.
+std::vector<midair::Launch> launches() {
+    std::vector<midair::Launch> v;
+    const double balls[3][2] = {{55, 0.000625}, {80, 0.022}, {70, 0.002}};
+    for (auto& b : balls)
+        for (double a = 5; a < 90; a += 10) v.push_back({b[0], a, b[1], 9.81});
+    return v;
+}
+
+template <class F>
+void run(benchmark::State& state, F f) {
+    auto ls = launches();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(f(ls[i]));
+        if (++i == ls.size()) i = 0;
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+// Plain, unoptimized scalar evaluation of formulas (4)-(8) as printed (real branches
+// chosen by sign), the in-run baseline that the tuned paths are compared with.
+struct Plain {
+    double L, xa, H, T, ta, thd, xas;
+};
+double arctan_over(double b2, double z) {  // arctan(b z)/b with b^2 = b2 (notes, section 1)
+    if (b2 > 0) return std::atan(std::sqrt(b2) * z) / std::sqrt(b2);
+    if (b2 < 0) return std::atanh(std::sqrt(-b2) * z) / std::sqrt(-b2);
+    return z;
+}
+double f_of(double th) { return std::sin(th) / (std::cos(th) * std::cos(th)) + std::log(std::tan(th / 2 + std::numbers::pi / 4)); }
+Plain plain_formulas(const midair::Launch& l) {
+    const double pi = std::numbers::pi, g = l.g, k = l.k, V0 = l.v0, th0 = l.angle_deg * pi / 180;
+    double a1 = 2 / std::tan(th0) * std::log(std::tan(th0 / 2 + pi / 4));
+    double a2 = 1 / std::sin(th0) - a1 / std::tan(th0) / 2;
+    double b1 = (1 + k * V0 * V0 * std::sin(th0)) / (a1 * k * V0 * V0 * std::cos(th0) * std::cos(th0)) + std::tan(th0) / 2;
+    double b2 = a2 / a1;
+    double lam1 = std::sqrt(1 - std::tan(th0) / b1 * (1 + b2 * std::tan(th0)));
+    double xa = 2 / (g * k * a1) * arctan_over(-1 - 4 * b1 * b2, 1 / (2 * b1 / std::tan(th0) - 1));
+    double H = -std::log(lam1) / (g * k * a2) - xa / (2 * b2);
+    double ta = 1 / (g * std::sqrt(k * a2)) * std::acos((1 + 2 * b2 * std::tan(th0) + 4 * b1 * b2 * lam1) / (1 + 4 * b1 * b2));
+    double th1 = th0 / 2 + pi / 4;
+    double x1 = xa + 2 / (g * k * a1) * arctan_over(-1 + 4 * b1 * b2, 1 / (1 + 2 * b1 / std::tan(th1)));
+    double y1 = H + (x1 - xa) / (2 * b2) -
+                1 / (2 * g * k * a2) * std::log(std::fabs((b1 + std::tan(th1) + b2 * std::tan(th1) * std::tan(th1)) / b1));
+    double L = x1 * (1 + (xa / x1 - 1) * (xa / x1 - 1) / (H / y1 - 1));
+    double t89 = 89 * pi / 180;
+    double be2 = (f_of(t89) - f_of(th1)) / std::pow(std::tan(t89) - std::tan(th1), 2) - 2 / (std::cos(th1) * (std::tan(t89) - std::tan(th1)));
+    double be1 = 2 * (1 - be2 * std::sin(th1)) / std::cos(th1);
+    double be0 = be1 * std::tan(th1) + be2 * std::tan(th1) * std::tan(th1) - f_of(th1);
+    double d0 = (b1 * a1 - be0) / be1, d1 = be2 / be1;
+    double X = 1 + 2 * d1 * std::tan(th1);
+    double xas = x1 + 2 / (g * k * be1) * arctan_over(4 * d0 * d1 - 1, 1 / X);
+    double T = 2 * std::sqrt(2 * H / g);
+    double thd = -std::atan(H * L / ((L - xa) * (L - xa)));
+    return {L, xa, H, T, ta, thd, xas};
+}
+
+void BM_baseline_plain_formulas(benchmark::State& s) { run(s, plain_formulas); }
+void BM_analytic_scalar(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_analytic(l); }); }
+void BM_exact(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_exact(l); }); }
+void BM_rk4_step_1ms(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_rk4(l, 1e-3); }); }
+
+}  // namespace
+
+BENCHMARK(BM_baseline_plain_formulas);
+BENCHMARK(BM_analytic_scalar);
+BENCHMARK(BM_exact)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_rk4_step_1ms)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();
