@@ -18,6 +18,7 @@ endif()
 include(GNUInstallDirs)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Warnings for midair's own targets (never -ffast-math: it breaks NaN handling).
 add_library(midair_warnings INTERFACE)
@@ -31,14 +32,14 @@ configure_file(include/midair/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include
 
 add_library(midair
   src/analytic.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
-  src/model.cpp src/parabolic.cpp src/rk4.cpp)
+  src/model.cpp src/optimize.cpp src/parabolic.cpp src/rk4.cpp src/sweep.cpp)
 add_library(midair::midair ALIAS midair)
 target_include_directories(midair PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(midair PUBLIC cxx_std_20)
-target_link_libraries(midair PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:midair_warnings>)
+target_link_libraries(midair PUBLIC Threads::Threads PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:midair_warnings>)
 set_target_properties(midair PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(MIDAIR_BUILD_TOOLS)

@@ -8,7 +8,14 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <chrono>
+#include <csignal>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -45,9 +52,15 @@ struct LaunchArgs {
     std::string model = "analytic", step = "0.001";
 };
 
-void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model) {
-    app->add_option("--v0", a.v0, "launch speed V0, m/s (0 < V0 <= 1e6)")->required();
-    app->add_option("--angle", a.angle, "launch angle theta0, degrees (0 < theta0 <= 90)")->required();
+enum class Need { both, v0_only, optional };
+
+void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need = Need::both) {
+    auto* v0 = app->add_option("--v0", a.v0, "launch speed V0, m/s (0 < V0 <= 1e6)");
+    if (need != Need::optional) v0->required();
+    if (need != Need::v0_only) {
+        auto* an = app->add_option("--angle", a.angle, "launch angle theta0, degrees (0 < theta0 <= 90)");
+        if (need == Need::both) an->required();
+    }
     app->add_option("--k", a.k, "drag constant k = 1/V_term^2, s^2/m^2 (k >= 0)");
     app->add_option("--vterm", a.vterm, "terminal speed V_term, m/s (> 0): k = 1/V_term^2");
     app->add_option("--ball", a.ball, "ball preset: baseball (k = 0.000625), tennis (0.002), shuttlecock (0.022)");
@@ -75,11 +88,12 @@ std::string option_of(const std::string& parameter, const ParsedLaunch& p) {
     return "--" + parameter;
 }
 
-ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model) {
+/// Parses the launch options; v0 or angle left empty (where allowed) take the placeholder
+/// values 1 m/s and 45 deg, which the caller replaces by what it solves for.
+ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_required = true) {
     ParsedLaunch p;
-    const std::string any = "a finite number";
-    p.launch.v0 = parse_number("--v0", a.v0, "a finite number in (0, 1e6] (m/s)");
-    p.launch.angle_deg = parse_number("--angle", a.angle, "a number in (0, 90] (degrees)");
+    p.launch.v0 = a.v0.empty() ? 1.0 : parse_number("--v0", a.v0, "a finite number in (0, 1e6] (m/s)");
+    p.launch.angle_deg = a.angle.empty() ? 45.0 : parse_number("--angle", a.angle, "a number in (0, 90] (degrees)");
     p.launch.g = parse_number("--g", a.g, "a finite number in (0, 1e4] (m/s^2)");
     std::vector<std::string> given;
     if (!a.k.empty()) given.push_back("--k");
@@ -89,12 +103,14 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model) {
     if (physical) given.push_back("--mass/--diameter/--cd");
     if (given.size() > 1)
         throw UsageError{fmt::format("{} and {}: give one drag specification, not two", given[0], given[1])};
-    if (given.empty())
+    if (given.empty() && drag_required)
         throw UsageError{"missing drag: give one of --k K, --vterm VT, --ball NAME, or --mass M --diameter D --cd CD"};
     if (!a.rho.empty() && !physical)
         throw UsageError{fmt::format("--rho = {}: only used with --mass, --diameter and --cd", a.rho)};
     try {
-        if (!a.k.empty()) {
+        if (given.empty()) {
+            p.drag_option = "--k";
+        } else if (!a.k.empty()) {
             p.launch.k = parse_number("--k", a.k, "a finite number >= 0 (s^2/m^2)");
             p.drag_option = "--k";
         } else if (!a.vterm.empty()) {
@@ -348,8 +364,55 @@ std::string run_paper(const std::string& format) {
     auto ta = midair::solve_analytic(tiny);
     double dH = ta.max_height / sp.max_height - 1, dL = ta.range / sp.range - 1, dT = ta.flight_time / sp.flight_time - 1;
 
+    const bool md = format == "markdown";
+    // Table 2: optimal angle and maximal range; the two angles for L = 60 m (Figure 4);
+    // the nomogram's reading example (Figure 7)
+    struct T2 {
+        const char* ball;
+        double v0, k, num_angle, num_range, an_angle, an_range;
+    };
+    const T2 t2[3] = {{"baseball", 55, 0.000625, 38.9, 139.8, 38.7, 139.4},
+                      {"tennis", 70, 0.002, 32.6, 85.4, 32.4, 85.1},
+                      {"shuttlecock", 80, 0.022, 24.1, 14.3, 24.1, 14.2}};
+    json t2j = json::array();
+    std::string t2txt;
+    for (const auto& r : t2) {
+        auto ex = midair::optimal_angle({r.v0, 45, r.k, 9.81}, midair::Model::exact);
+        auto an = midair::optimal_angle({r.v0, 45, r.k, 9.81}, midair::Model::analytic);
+        double ea = 100 * (an.angle - ex.angle) / ex.angle, er = 100 * (an.range - ex.range) / ex.range;
+        t2j.push_back({{"ball", r.ball}, {"v0", r.v0}, {"k", r.k}, {"paper_numeric", {{"angle", r.num_angle}, {"range", r.num_range}}},
+                       {"exact", {{"angle", ex.angle}, {"range", ex.range}}}, {"paper_analytic", {{"angle", r.an_angle}, {"range", r.an_range}}},
+                       {"analytic", {{"angle", an.angle}, {"range", an.range}}}, {"error_percent", {{"angle", ea}, {"range", er}}}});
+        const char* row = md ? "| {} | {} | {:.3f} | {} | {:.3f} | {:+.2f} | {} | {:.3f} | {} | {:.3f} | {:+.2f} |\n"
+                             : "{:<13}{:>8}{:>10.3f}{:>8}{:>10.3f}{:>8.2f}{:>9}{:>10.3f}{:>8}{:>10.3f}{:>8.2f}\n";
+        t2txt += fmt::format(fmt::runtime(row), r.ball, r.num_angle, ex.angle, r.an_angle, an.angle, ea, r.num_range, ex.range, r.an_range, an.range, er);
+    }
+    struct Two {
+        const char* ball;
+        double v0, k, read_low, read_high;
+    };
+    const Two two[2] = {{"tennis", 70, 0.002, 9, 63}, {"baseball", 55, 0.000625, 7, 77}};
+    json twoj = json::array();
+    std::string twotxt;
+    for (const auto& r : two) {
+        auto an = midair::angles_for_range(60, {r.v0, 45, r.k, 9.81}, midair::Model::analytic);
+        auto ex = midair::angles_for_range(60, {r.v0, 45, r.k, 9.81}, midair::Model::exact);
+        twoj.push_back({{"ball", r.ball}, {"paper_read_off_figure", {r.read_low, r.read_high}}, {"analytic", {an.low, an.high}},
+                        {"exact", {ex.low, ex.high}}});
+        twotxt += fmt::format("  {:<10} paper (read off Figure 4) {:>4.0f} / {:>4.0f} deg   analytic {:>7.3f} / {:>7.3f} deg   exact {:>7.3f} / {:>7.3f} deg\n",
+                              r.ball, r.read_low, r.read_high, an.low, an.high, ex.low, ex.high);
+    }
+    auto nA_an = midair::optimal_angle({55, 45, 0.0015, 9.81}, midair::Model::analytic);
+    auto nA_ex = midair::optimal_angle({55, 45, 0.0015, 9.81}, midair::Model::exact);
+
     if (format == "json") {
         json j{{"table1", cells},
+               {"table2", t2j},
+               {"angles_for_60m", twoj},
+               {"nomogram_example", {{"v0", 55}, {"k", 0.0015}, {"analytic", {{"angle", nA_an.angle}, {"range", nA_an.range}}},
+                                     {"exact", {{"angle", nA_ex.angle}, {"range", nA_ex.range}}},
+                                     {"paper_numerical", {{"angle", 35.7}, {"range", 86.8}}},
+                                     {"paper_read_off_figure", {{"angle", 35.9}, {"range", 87}}}}},
                {"paper_numeric_off_count", marked},
                {"check_shuttlecock", {{"analytic", characteristics_json(sa)}, {"parabolic", characteristics_json(sp)},
                                       {"paper", {{"max_height", 7.2}, {"range", 12.5}, {"parabolic_max_height", 163.1},
@@ -359,7 +422,6 @@ std::string run_paper(const std::string& format) {
                                   {"paper", {{"max_height", 163.1}, {"range", 652.4}, {"flight_time", 11.533}}}}}};
         return j.dump(2) + "\n";
     }
-    bool md = format == "markdown";
     std::string out;
     out += md ? "# " : "";
     out += "midair paper: Table 1 of P. Chudinov, \"Study of the projectile motion in midair using simple analytical formulas\"\n";
@@ -396,7 +458,278 @@ std::string run_paper(const std::string& format) {
     out += fmt::format("{}Check 2 (section 4): the same launch with k = 1e-13 s^2/m^2\n", md ? "## " : "");
     out += fmt::format("  formulas (4), (6), (8): H = {:.1f} m, L = {:.1f} m, T = {:.3f} s (paper: 163.1 m, 652.4 m, 11.533 s)\n",
                        ta.max_height, ta.range, ta.flight_time);
-    out += fmt::format("  relative difference from the parabola: H {:.2e}, L {:.2e}, T {:.2e}\n", dH, dL, dT);
+    out += fmt::format("  relative difference from the parabola: H {:.2e}, L {:.2e}, T {:.2e}\n\n", dH, dL, dT);
+
+    out += fmt::format("{}Table 2. Optimal launch angle (deg) and maximal range (m)\n", md ? "## " : "");
+    out += "Paper's numeric value, exact optimum, paper's analytic value, optimum of the formulas, error of the formulas (%).\n\n";
+    if (md)
+        out += "| ball | θopt num. | exact | θopt analytic | analytic | error % | Lmax num. | exact | Lmax analytic | analytic | error % |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    else
+        out += fmt::format("{:<13}{:>8}{:>10}{:>8}{:>10}{:>8}{:>9}{:>10}{:>8}{:>10}{:>8}\n", "ball", "num", "exact", "anal", "analytic",
+                           "err %", "num", "exact", "anal", "analytic", "err %");
+    out += t2txt;
+    out += fmt::format("\n{}Two angles for the range L = 60 m (Figure 4)\n", md ? "## " : "");
+    out += twotxt;
+    out += fmt::format("\n{}Nomogram example (Figure 7): V0 = 55 m/s, k = 0.0015 s^2/m^2\n", md ? "## " : "");
+    out += fmt::format("  formulas: L_max = {:.2f} m at {:.2f} deg; exact: L_max = {:.2f} m at {:.2f} deg\n"
+                       "  (paper: read off the nomogram 87 m, 35.9 deg; numerically 86.8 m, 35.7 deg)\n",
+                       nA_an.range, nA_an.angle, nA_ex.range, nA_ex.angle);
+    return out;
+}
+
+
+// ------------------------------------------------------------------ issue 3: inverse problems
+/// Exit status 1 with a message: the request is well formed but has no solution.
+struct Unreachable {
+    std::string message;
+    std::string json;  // printed on stdout for --format json ("" for text)
+};
+
+std::string run_optimal(const ParsedLaunch& p, const std::string& format) {
+    auto o = midair::optimal_angle(p.launch, p.model, p.options);
+    if (format == "json") {
+        json j{{"model", std::string(midair::to_string(p.model))}, {"angle", o.angle}, {"range", o.range},
+               {"input", {{"v0", p.launch.v0}, {"k", p.launch.k}, {"g", p.launch.g}}}};
+        return j.dump(2) + "\n";
+    }
+    return fmt::format("model: {}\ninput: v0 = {} m/s, k = {:.6g} s^2/m^2, g = {} m/s^2\n\n"
+                       "  optimal angle   theta_opt {:>14.9f} deg\n  maximum range   L_max     {:>14.9f} m\n",
+                       model_description(p.model), p.launch.v0, p.launch.k, p.launch.g, o.angle, o.range);
+}
+
+std::string run_angles(const ParsedLaunch& p, double range, const std::string& format) {
+    auto a = midair::angles_for_range(range, p.launch, p.model, p.options);
+    json j{{"model", std::string(midair::to_string(p.model))}, {"range", range}, {"reachable", a.reachable}};
+    if (a.reachable) j["angles"] = {a.low, a.high};
+    j["max_range"] = a.max.range;
+    j["optimal_angle"] = a.max.angle;
+    j["input"] = {{"v0", p.launch.v0}, {"k", p.launch.k}, {"g", p.launch.g}};
+    if (!a.reachable)
+        throw Unreachable{fmt::format("--range = {}: beyond the maximum range {:.10g} m (at {:.6f} deg) for this speed and drag",
+                                      range, a.max.range, a.max.angle),
+                          format == "json" ? j.dump(2) + "\n" : ""};
+    if (format == "json") return j.dump(2) + "\n";
+    return fmt::format("model: {}\ninput: v0 = {} m/s, k = {:.6g} s^2/m^2, g = {} m/s^2, range L = {} m\n\n"
+                       "  low angle       {:>14.9f} deg\n  high angle      {:>14.9f} deg\n"
+                       "  maximum range   {:>14.9f} m at {:.9f} deg\n",
+                       model_description(p.model), p.launch.v0, p.launch.k, p.launch.g, range, a.low, a.high, a.max.range, a.max.angle);
+}
+
+std::string run_inverse(ParsedLaunch p, const LaunchArgs& la, double range, const std::string& format) {
+    bool has_v0 = !la.v0.empty(), has_angle = !la.angle.empty();
+    bool has_drag = !la.k.empty() || !la.vterm.empty() || !la.ball.empty() || !la.mass.empty() || !la.diameter.empty() || !la.cd.empty();
+    int given = has_v0 + has_angle + has_drag;
+    if (given != 2)
+        throw UsageError{fmt::format("--range: give exactly two of --v0, --angle and a drag option (got {}); the third is solved for", given)};
+    std::string solved;
+    json j{{"model", std::string(midair::to_string(p.model))}};
+    std::optional<double> angle_high;
+    bool ok = true;
+    if (!has_v0) {
+        solved = "v0";
+        auto v = midair::speed_for_range(range, p.launch, p.model, p.options);
+        ok = v.has_value();
+        if (ok) p.launch.v0 = *v;
+    } else if (!has_drag) {
+        solved = "k";
+        auto k = midair::drag_for_range(range, p.launch, p.model, p.options);
+        ok = k.has_value();
+        if (ok) p.launch.k = *k;
+    } else {
+        solved = "angle";
+        auto a = midair::angles_for_range(range, p.launch, p.model, p.options);
+        ok = a.reachable;
+        if (ok) p.launch.angle_deg = a.low, angle_high = a.high;
+    }
+    j["solved"] = solved;
+    j["reachable"] = ok;
+    if (!ok) {
+        std::string why = solved == "v0"  ? "no speed within the domain (v0 <= 1e6 m/s, k v0^2 <= 1e8) reaches it"
+                          : solved == "k" ? "it exceeds the drag-free range at this speed and angle"
+                                          : "it exceeds the maximum range at this speed and drag";
+        j["range"] = range;
+        throw Unreachable{fmt::format("--range = {}: unreachable: {}", range, why), format == "json" ? j.dump(2) + "\n" : ""};
+    }
+    double L = midair::solve(p.launch, p.model, p.options).range;
+    j["v0"] = p.launch.v0;
+    j["angle"] = p.launch.angle_deg;
+    if (angle_high) j["angles"] = {p.launch.angle_deg, *angle_high};
+    j["k"] = p.launch.k;
+    j["vterm"] = p.launch.k > 0 ? json(1 / std::sqrt(p.launch.k)) : json(nullptr);
+    j["g"] = p.launch.g;
+    j["range"] = L;
+    if (format == "json") return j.dump(2) + "\n";
+    std::string out = fmt::format("model: {}\nsolved for {} so that the range is {} m\n\n", model_description(p.model), solved, range);
+    out += fmt::format("  v0     {:>20.12g} m/s{}\n", p.launch.v0, solved == "v0" ? "   (solved)" : "");
+    out += fmt::format("  angle  {:>20.12g} deg{}\n", p.launch.angle_deg, solved == "angle" ? fmt::format("   (solved; high angle {:.12g})", *angle_high) : "");
+    out += fmt::format("  k      {:>20.12g} s^2/m^2{}\n", p.launch.k, solved == "k" ? fmt::format("   (solved; V_term = {:.10g} m/s)", 1 / std::sqrt(p.launch.k)) : "");
+    out += fmt::format("  range  {:>20.12g} m   (check: solve with these values)\n", L);
+    return out;
+}
+
+// ------------------------------------------------------------------ sweep, contour, nomogram
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted = true; }
+
+/// "start:stop:count[:log]" or a single number.
+midair::Axis parse_axis(const std::string& option, const std::string& text, const std::string& range) {
+    std::vector<std::string> parts;
+    std::stringstream ss(text);
+    std::string part;
+    while (std::getline(ss, part, ':')) parts.push_back(part);
+    midair::Axis a;
+    const std::string form = "a number or start:stop:count[:log]";
+    if (parts.size() == 1) {
+        a.start = a.stop = parse_number(option, text, range);
+        return a;
+    }
+    if (parts.size() < 3 || parts.size() > 4 || (parts.size() == 4 && parts[3] != "log"))
+        throw UsageError{fmt::format("{} = '{}': must be {}", option, text, form)};
+    a.start = parse_number(option, parts[0], range);
+    a.stop = parse_number(option, parts[1], range);
+    double n = parse_number(option, parts[2], "a whole count in [1, 100000]");
+    if (!(n >= 1 && n <= 100000 && n == std::floor(n)))
+        throw UsageError{fmt::format("{} = '{}': count {} must be a whole number in [1, 100000]", option, text, parts[2])};
+    a.count = int(n);
+    a.log = parts.size() == 4;
+    if (a.log && !(a.start > 0 && a.stop > 0))
+        throw UsageError{fmt::format("{} = '{}': a :log axis needs start and stop > 0", option, text)};
+    return a;
+}
+
+std::string csv_row(const midair::SweepPoint& pt) {
+    const auto& c = pt.result;
+    std::string as = c.asymptote_x ? fmt::format("{}", *c.asymptote_x) : "";
+    return fmt::format("{},{},{},{},{},{},{},{},{},{}\n", pt.launch.v0, pt.launch.angle_deg, pt.launch.k, c.range, c.apex_x,
+                       c.max_height, c.flight_time, c.ascent_time, c.impact_angle, as);
+}
+
+int run_sweep(const midair::SweepSpec& spec, const std::string& format, unsigned threads) {
+    const bool tty = isatty(fileno(stderr));
+    const auto t0 = std::chrono::steady_clock::now();
+    std::size_t done = 0, total = spec.size();
+    bool progress_shown = false;
+    std::signal(SIGINT, on_sigint);
+    const bool js = format == "json";
+    std::string head = js ? "{\"columns\":[\"v0\",\"angle\",\"k\",\"range\",\"apex_x\",\"max_height\",\"flight_time\",\"ascent_time\","
+                            "\"impact_angle\",\"asymptote_x\"],\"model\":\"" + std::string(midair::to_string(spec.model)) + "\",\"rows\":[\n"
+                          : "v0,angle,k,range,apex_x,max_height,flight_time,ascent_time,impact_angle,asymptote_x\n";
+    std::fwrite(head.data(), 1, head.size(), stdout);
+    midair::sweep(spec, threads, [&](std::span<const midair::SweepPoint> block) {
+        std::string out;
+        out.reserve(block.size() * 160);
+        for (const auto& pt : block) {
+            if (js) {
+                json row = json::array({pt.launch.v0, pt.launch.angle_deg, pt.launch.k, pt.result.range, pt.result.apex_x,
+                                        pt.result.max_height, pt.result.flight_time, pt.result.ascent_time, pt.result.impact_angle,
+                                        pt.result.asymptote_x ? json(*pt.result.asymptote_x) : json(nullptr)});
+                out += (done || &pt != block.data() ? "," : "") + row.dump() + "\n";
+            } else {
+                out += csv_row(pt);
+            }
+        }
+        std::fwrite(out.data(), 1, out.size(), stdout);
+        done += block.size();
+        double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (tty && el > 1.0) {
+            int pct = int(100.0 * done / total);
+            std::string bar(pct / 4, '#');
+            std::fprintf(stderr, "\rsweep [%-25s] %3d%% %zu/%zu points, %.1f s", bar.c_str(), pct, done, total, el);
+            progress_shown = true;
+        }
+        return !g_interrupted.load();
+    });
+    if (js) std::fputs("]}\n", stdout);
+    std::fflush(stdout);
+    if (progress_shown) std::fputc('\n', stderr);
+    if (g_interrupted) {
+        std::fprintf(stderr, "midair sweep: interrupted after %zu of %zu points (all of them written)\n", done, total);
+        return 130;
+    }
+    return 0;
+}
+
+std::string run_contour(const ParsedLaunch& p, double range, const midair::Axis& angles, const std::string& format) {
+    std::vector<std::vector<json>> rows;
+    std::string csv = "angle,k,vterm\n";
+    int unreachable = 0;
+    for (int i = 0; i < angles.count; ++i) {
+        midair::Launch l = p.launch;
+        l.angle_deg = angles.at(i);
+        auto k = midair::drag_for_range(range, l, p.model, p.options);
+        if (!k) {
+            ++unreachable;
+            rows.push_back({l.angle_deg, nullptr, nullptr});
+            continue;
+        }
+        json vt = *k > 0 ? json(1 / std::sqrt(*k)) : json(nullptr);
+        rows.push_back({l.angle_deg, *k, vt});
+        csv += fmt::format("{},{},{}\n", l.angle_deg, *k, *k > 0 ? fmt::format("{}", 1 / std::sqrt(*k)) : "");
+    }
+    if (format == "json") {
+        json j{{"model", std::string(midair::to_string(p.model))}, {"range", range}, {"v0", p.launch.v0}, {"g", p.launch.g},
+               {"columns", {"angle", "k", "vterm"}}, {"points", rows}, {"unreachable_angles", unreachable}};
+        return j.dump() + "\n";
+    }
+    return csv;
+}
+
+struct NomogramPoint {
+    double multiplier, k, v0, angle, range;
+};
+constexpr double nomogram_k0 = 0.000625;
+constexpr double nomogram_multipliers[7] = {1, 1.5, 2, 3, 4, 6, 10};
+
+std::vector<NomogramPoint> nomogram_points(midair::Model m) {
+    std::vector<NomogramPoint> pts;
+    for (double mult : nomogram_multipliers)
+        for (int v = 10; v <= 80; v += 10) {
+            auto o = midair::optimal_angle({double(v), 45, mult * nomogram_k0, 9.81}, m);
+            pts.push_back({mult, mult * nomogram_k0, double(v), o.angle, o.range});
+        }
+    return pts;
+}
+
+std::string run_nomogram(midair::Model m, const std::string& format) {
+    auto pts = nomogram_points(m);
+    auto a_an = midair::optimal_angle({55, 45, 0.0015, 9.81}, midair::Model::analytic);
+    auto a_ex = midair::optimal_angle({55, 45, 0.0015, 9.81}, midair::Model::exact);
+    if (format == "json") {
+        json lines = json::array();
+        for (const auto& p : pts)
+            lines.push_back({{"line", std::find(std::begin(nomogram_multipliers), std::end(nomogram_multipliers), p.multiplier) - std::begin(nomogram_multipliers)},
+                             {"k", p.k}, {"v0", p.v0}, {"max_range", p.range}, {"optimal_angle", p.angle}});
+        json j{{"model", std::string(midair::to_string(m))}, {"k0", nomogram_k0}, {"points", lines},
+               {"example", {{"v0", 55}, {"k", 0.0015}, {"analytic", {{"max_range", a_an.range}, {"optimal_angle", a_an.angle}}},
+                            {"exact", {{"max_range", a_ex.range}, {"optimal_angle", a_ex.angle}}},
+                            {"paper_numerical", {{"max_range", 86.8}, {"optimal_angle", 35.7}}},
+                            {"paper_read_off_figure", {{"max_range", 87}, {"optimal_angle", 35.9}}}}}};
+        return j.dump(2) + "\n";
+    }
+    if (format == "csv") {
+        std::string out = "line,k,v0,max_range,optimal_angle\n";
+        for (const auto& p : pts) {
+            int line = int(std::find(std::begin(nomogram_multipliers), std::end(nomogram_multipliers), p.multiplier) - std::begin(nomogram_multipliers));
+            out += fmt::format("{},{},{},{},{}\n", line, p.k, p.v0, p.range, p.angle);
+        }
+        return out;
+    }
+    std::string out = fmt::format("Figure 7 nomogram ({}): (L_max m, theta_opt deg) for k = k0 x multiplier, k0 = {} s^2/m^2\n\n", model_description(m), nomogram_k0);
+    out += fmt::format("{:>6}{:>10}", "line", "k");
+    for (int v = 10; v <= 80; v += 10) out += fmt::format("{:>15}", fmt::format("V0 = {}", v));
+    out += "\n";
+    for (int li = 0; li < 7; ++li) {
+        out += fmt::format("{:>6}{:>10.6g}", li, nomogram_multipliers[li] * nomogram_k0);
+        for (int vi = 0; vi < 8; ++vi) {
+            const auto& p = pts[li * 8 + vi];
+            out += fmt::format("{:>15}", fmt::format("{:.1f}/{:.1f}", p.range, p.angle));
+        }
+        out += "\n";
+    }
+    out += fmt::format("\nPoint A (V0 = 55 m/s, k = 0.0015): analytic L_max = {:.2f} m at {:.2f} deg; exact L_max = {:.2f} m at {:.2f} deg\n"
+                       "  (paper: read off the figure 87 m, 35.9 deg; numerically 86.8 m, 35.7 deg)\n",
+                       a_an.range, a_an.angle, a_ex.range, a_ex.angle);
     return out;
 }
 
@@ -443,6 +776,59 @@ int main(int argc, char** argv) {
                  "  midair trajectory --v0 55 --angle 45 --ball baseball --curve t  # t,y by formula (9)\n"
                  "  midair trajectory --v0 80 --angle 45 --k 0.022 --model exact --points 200 --format json\n");
 
+    std::string format_opt = "text", format_ang = "text", format_inv = "text", format_sweep = "csv", format_cont = "csv",
+                format_nomo = "text", range_text, threads_text = "0", contour_angles, model_nomo = "analytic";
+    auto* optimal = app.add_subcommand("optimal", "the launch angle of maximum range, and that range (Table 2)");
+    add_launch_options(optimal, la, true, Need::v0_only);
+    optimal->add_option("--format", format_opt, "text (default) | json");
+    optimal->footer("Examples:\n  midair optimal --v0 55 --ball baseball\n  midair optimal --v0 70 --ball tennis --model exact --format json\n");
+
+    auto* angles = app.add_subcommand("angles", "both launch angles that give a range (the line L = const of Figure 4)");
+    angles->add_option("--range", range_text, "target range L, m (> 0)")->required();
+    add_launch_options(angles, la, true, Need::v0_only);
+    angles->add_option("--format", format_ang, "text (default) | json");
+    angles->footer("Exit status 1 when the range is beyond the maximum range.\nExamples:\n"
+                   "  midair angles --range 60 --v0 70 --ball tennis\n  midair angles --range 60 --v0 55 --ball baseball --model exact --format json\n");
+
+    auto* inverse = app.add_subcommand("inverse", "the speed, drag or angle that gives a range, from the other two");
+    inverse->add_option("--range", range_text, "target range L, m (> 0)")->required();
+    add_launch_options(inverse, la, true, Need::optional);
+    inverse->add_option("--format", format_inv, "text (default) | json");
+    inverse->footer("Give exactly two of --v0, --angle and a drag option; exit status 1 when unreachable.\nExamples:\n"
+                    "  midair inverse --range 100 --angle 30 --k 0.002 --model exact      # the speed\n"
+                    "  midair inverse --range 100 --v0 60 --angle 30 --model exact        # the drag k (and V_term)\n"
+                    "  midair inverse --range 60 --v0 70 --ball tennis                    # the angle (low and high)\n");
+
+    std::string sw_v0, sw_angle, sw_k, sw_g = "9.81";
+    auto* sweepc = app.add_subcommand("sweep", "the seven characteristics over a grid of v0, angle, k (CSV or JSON)");
+    sweepc->add_option("--v0", sw_v0, "V0, m/s: a number or start:stop:count[:log]")->required();
+    sweepc->add_option("--angle", sw_angle, "theta0, degrees: a number or start:stop:count[:log]")->required();
+    sweepc->add_option("--k", sw_k, "k, s^2/m^2: a number or start:stop:count[:log]")->required();
+    sweepc->add_option("--g", sw_g, "gravity, m/s^2 (default 9.81)");
+    sweepc->add_option("--model", la.model, "analytic (default) | exact | rk4 | parabolic");
+    sweepc->add_option("--step", la.step, "rk4 time step, s (default 0.001)");
+    sweepc->add_option("--threads", threads_text, "worker threads (default 0: all cores)");
+    sweepc->add_option("--format", format_sweep, "csv (default) | json");
+    sweepc->footer("Rows in the order v0 (outermost), angle, k (innermost); a progress bar on stderr when it is a\n"
+                   "terminal and the sweep takes over a second; Ctrl-C stops after the current block, all rows written.\n"
+                   "Examples:\n  midair sweep --v0 50 --angle 1:89:500 --k 1e-4:1e-2:500:log > surface.csv\n"
+                   "  midair sweep --v0 10:80:8 --angle 45 --k 0.000625 --model exact\n");
+
+    auto* contour = app.add_subcommand("contour", "the (theta0, k) pairs that give a range at fixed V0 (Figure 5's intersection)");
+    contour->add_option("--range", range_text, "target range L, m (> 0)")->required();
+    contour->add_option("--v0", la.v0, "launch speed V0, m/s")->required();
+    contour->add_option("--angle", contour_angles, "angles A0:A1[:count] in degrees (default count 50)")->required();
+    contour->add_option("--g", la.g, "gravity, m/s^2 (default 9.81)");
+    contour->add_option("--model", la.model, "analytic (default) | exact | rk4 | parabolic");
+    contour->add_option("--format", format_cont, "csv (default) | json");
+    contour->footer("Angles where even k = 0 falls short are left out of the CSV (null in JSON).\nExamples:\n"
+                    "  midair contour --range 130 --v0 50 --angle 10:80:15\n");
+
+    auto* nomogram = app.add_subcommand("nomogram", "the data of Figure 7: (L_max, theta_opt) for seven k lines and eight speeds");
+    nomogram->add_option("--model", model_nomo, "analytic (default, as the paper) | exact | rk4");
+    nomogram->add_option("--format", format_nomo, "text (default) | csv | json");
+    nomogram->footer("Examples:\n  midair nomogram\n  midair nomogram --model exact --format csv\n");
+
     auto* paper = app.add_subcommand("paper", "reproduce the paper's Table 1 and its single-number checks");
     paper->add_option("--format", format_paper, "text (default) | markdown | json");
     paper->footer("Examples:\n  midair paper\n  midair paper --format markdown > table1.md\n  midair paper --format json\n");
@@ -453,7 +839,7 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
-        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, paper (see 'midair --help')\n", argv[1]);
+        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, optimal, angles, inverse, sweep, contour, nomogram, paper (see 'midair --help')\n", argv[1]);
         return 2;
     }
     try {
@@ -476,7 +862,70 @@ int main(int argc, char** argv) {
 
     std::string out;
     try {
-        if (solve->parsed()) {
+        auto model_of = [](const std::string& name) {
+            auto m = midair::parse_model(name);
+            if (!m) throw UsageError{fmt::format("--model = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", name)};
+            return *m;
+        };
+        if (optimal->parsed()) {
+            sub_name = "midair optimal";
+            format_choice("--format", format_opt, {"text", "json"});
+            out = run_optimal(parse_launch(la, true), format_opt);
+        } else if (angles->parsed()) {
+            sub_name = "midair angles";
+            format_choice("--format", format_ang, {"text", "json"});
+            double range = parse_number("--range", range_text, "a finite number > 0 (m)");
+            if (!(range > 0 && std::isfinite(range))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", range_text)};
+            out = run_angles(parse_launch(la, true), range, format_ang);
+        } else if (inverse->parsed()) {
+            sub_name = "midair inverse";
+            format_choice("--format", format_inv, {"text", "json"});
+            double range = parse_number("--range", range_text, "a finite number > 0 (m)");
+            if (!(range > 0 && std::isfinite(range))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", range_text)};
+            out = run_inverse(parse_launch(la, true, false), la, range, format_inv);
+        } else if (sweepc->parsed()) {
+            sub_name = "midair sweep";
+            format_choice("--format", format_sweep, {"csv", "json"});
+            midair::SweepSpec spec;
+            spec.v0 = parse_axis("--v0", sw_v0, "a finite number in (0, 1e6] (m/s)");
+            spec.angle = parse_axis("--angle", sw_angle, "a number in (0, 90] (degrees)");
+            spec.k = parse_axis("--k", sw_k, "a finite number >= 0 (s^2/m^2)");
+            spec.g = parse_number("--g", sw_g, "a finite number in (0, 1e4] (m/s^2)");
+            spec.model = model_of(la.model);
+            spec.options.rk4_step = parse_number("--step", la.step, "a number in (0, 1] (s)");
+            if (!(spec.options.rk4_step > 0 && spec.options.rk4_step <= 1))
+                throw UsageError{fmt::format("--step = {}: must be a number in (0, 1] (s)", la.step)};
+            double th = parse_number("--threads", threads_text, "a whole number in [0, 256]");
+            if (!(th >= 0 && th <= 256 && th == std::floor(th)))
+                throw UsageError{fmt::format("--threads = {}: must be a whole number in [0, 256]", threads_text)};
+            try {
+                for (double v : {spec.v0.start, spec.v0.stop})
+                    for (double a : {spec.angle.start, spec.angle.stop})
+                        for (double k : {spec.k.start, spec.k.stop}) midair::validate({v, a, k, spec.g});
+            } catch (const midair::invalid_input& e) {
+                throw UsageError{fmt::format("--{} = {}: must be {}", e.parameter(), e.value(), e.valid_range())};
+            }
+            return run_sweep(spec, format_sweep, unsigned(th));
+        } else if (contour->parsed()) {
+            sub_name = "midair contour";
+            format_choice("--format", format_cont, {"csv", "json"});
+            double range = parse_number("--range", range_text, "a finite number > 0 (m)");
+            if (!(range > 0 && std::isfinite(range))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", range_text)};
+            std::string spec = contour_angles;
+            if (std::count(spec.begin(), spec.end(), ':') == 1) spec += ":50";
+            auto ax = parse_axis("--angle", spec, "a number in (0, 90] (degrees)");
+            for (double a : {ax.start, ax.stop})
+                if (!(a > 0 && a <= 90)) throw UsageError{fmt::format("--angle = {}: angles must be in (0, 90] (degrees)", contour_angles)};
+            LaunchArgs cl = la;
+            cl.angle = "45";
+            cl.k = "0";
+            auto p = parse_launch(cl, true);
+            out = run_contour(p, range, ax, format_cont);
+        } else if (nomogram->parsed()) {
+            sub_name = "midair nomogram";
+            format_choice("--format", format_nomo, {"text", "csv", "json"});
+            out = run_nomogram(model_of(model_nomo), format_nomo);
+        } else if (solve->parsed()) {
             sub_name = "midair solve";
             format_choice("--format", format_solve, {"text", "json"});
             out = run_solve(parse_launch(la, true), format_solve);
@@ -503,6 +952,10 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
         std::fprintf(stderr, "%s: %s\n", sub_name.c_str(), e.message.c_str());
         return 2;
+    } catch (const Unreachable& e) {
+        std::fwrite(e.json.data(), 1, e.json.size(), stdout);
+        std::fprintf(stderr, "%s: %s\n", sub_name.c_str(), e.message.c_str());
+        return 1;
     } catch (const midair::invalid_input& e) {
         std::fprintf(stderr, "%s: %s\n", sub_name.c_str(), e.what());
         return 2;

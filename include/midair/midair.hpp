@@ -11,3 +11,5 @@
 #include "midair/parabolic.hpp"
 #include "midair/rk4.hpp"
 #include "midair/version.hpp"
+#include "midair/optimize.hpp"
+#include "midair/sweep.hpp"

@@ -1,0 +1,49 @@
+// midair/optimize.hpp -- inverse problems on the range L(theta0, V0, k) of any model
+// (paper, section 4: the optimal angle, two angles for one range, Table 2, Figure 4).
+//
+// All functions take a Launch whose field that is solved for is ignored (angle_deg for
+// optimal_angle and angles_for_range, v0 for speed_for_range, k for drag_for_range) and
+// validate the others (midair::invalid_input). L is increasing in V0, decreasing in k, and
+// unimodal in theta0 for every model, which is what the bracketing relies on.
+//
+// Accuracy: the optimal angle is located by Boost's Brent minimizer and then refined as
+// the root of dL/dtheta0 (five-point central difference, step 1e-3 rad: truncation
+// ~1e-13 relative, rounding ~1e-13) by TOMS 748, which fixes the angle to ~1e-10 deg
+// where Brent alone stops at ~sqrt(eps) ~ 1e-6 deg on a flat maximum. Roots in angle,
+// speed and drag are solved by TOMS 748 to a bracket of a few ulps.
+#pragma once
+
+#include <optional>
+
+#include "midair/launch.hpp"
+#include "midair/model.hpp"
+
+namespace midair {
+
+struct Optimum {
+    double angle = 0;  ///< theta0 that maximizes the range, degrees
+    double range = 0;  ///< the maximum range L_max, m
+};
+
+/// The launch angle in (0, 90) deg that maximizes the range at launch.v0, launch.k.
+Optimum optimal_angle(const Launch& launch, Model model, const SolveOptions& options = {});
+
+struct AnglesForRange {
+    bool reachable = false;  ///< false when range exceeds the maximum range
+    double low = 0, high = 0;  ///< the two angles giving the range, degrees (low <= high)
+    Optimum max;               ///< the optimum (always computed)
+};
+
+/// Both launch angles that give the range (m) at launch.v0, launch.k.
+/// Throws invalid_input("range", ...) unless 0 < range is finite.
+AnglesForRange angles_for_range(double range, const Launch& launch, Model model, const SolveOptions& options = {});
+
+/// The launch speed that gives the range at launch.angle_deg, launch.k; nullopt when the
+/// range is beyond what the domain allows (V0 <= 1e6 m/s, k V0^2 <= 1e8).
+std::optional<double> speed_for_range(double range, const Launch& launch, Model model, const SolveOptions& options = {});
+
+/// The drag constant k that gives the range at launch.v0, launch.angle_deg; nullopt when
+/// the range exceeds the drag-free range (k = 0) or needs k V0^2 > 1e8.
+std::optional<double> drag_for_range(double range, const Launch& launch, Model model, const SolveOptions& options = {});
+
+}  // namespace midair

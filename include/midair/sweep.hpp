@@ -1,0 +1,43 @@
+// midair/sweep.hpp -- the characteristics over a grid of launches (surface L(theta0, k) of
+// the paper's Figure 5, accuracy maps, parameter studies), on several threads.
+#pragma once
+
+#include <functional>
+#include <span>
+
+#include "midair/characteristics.hpp"
+#include "midair/launch.hpp"
+#include "midair/model.hpp"
+
+namespace midair {
+
+/// count values from start to stop inclusive, equally spaced, or geometrically if log.
+/// count = 1 is the single value start.
+struct Axis {
+    double start = 0, stop = 0;
+    int count = 1;
+    bool log = false;
+    double at(int i) const;
+};
+
+struct SweepSpec {
+    Axis v0, angle, k;  ///< angle in degrees
+    double g = 9.81;
+    Model model = Model::analytic;
+    SolveOptions options;
+    std::size_t size() const { return std::size_t(v0.count) * angle.count * k.count; }
+};
+
+struct SweepPoint {
+    Launch launch;
+    Characteristics result;
+};
+
+/// Evaluates every grid point in the order v0 (outermost), angle, k (innermost), on
+/// `threads` threads (0: all hardware threads), in blocks; sink receives each block in
+/// order and returns false to stop early (the points already delivered stay delivered).
+/// Throws invalid_input before any work when a corner of the grid is outside the domain
+/// (the domain is a box with k v0^2 <= 1e8, so the corners decide).
+void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std::span<const SweepPoint>)>& sink);
+
+}  // namespace midair

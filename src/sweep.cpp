@@ -1,0 +1,47 @@
+#include "midair/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include "midair/error.hpp"
+
+namespace midair {
+
+double Axis::at(int i) const {
+    if (count <= 1) return start;
+    if (i == count - 1) return stop;  // exactly the end point, no rounding drift
+    double f = double(i) / (count - 1);
+    return log ? start * std::pow(stop / start, f) : start + (stop - start) * f;
+}
+
+void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std::span<const SweepPoint>)>& sink) {
+    for (const Axis* a : {&spec.v0, &spec.angle, &spec.k})
+        if (a->count < 1) throw invalid_input("count", std::to_string(a->count), "an integer >= 1");
+    for (double v : {spec.v0.start, spec.v0.stop})
+        for (double a : {spec.angle.start, spec.angle.stop})
+            for (double k : {spec.k.start, spec.k.stop}) validate({v, a, k, spec.g});
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t n = spec.size(), nA = spec.angle.count, nK = spec.k.count;
+    const std::size_t block = 8192;
+    std::vector<SweepPoint> buf(std::min(n, block));
+    for (std::size_t first = 0; first < n; first += block) {
+        const std::size_t m = std::min(block, n - first);
+        auto work = [&](std::size_t lo, std::size_t hi) {
+            for (std::size_t j = lo; j < hi; ++j) {
+                std::size_t i = first + j;
+                Launch l{spec.v0.at(int(i / (nA * nK))), spec.angle.at(int(i / nK % nA)), spec.k.at(int(i % nK)), spec.g};
+                buf[j] = {l, solve(l, spec.model, spec.options)};
+            }
+        };
+        std::vector<std::jthread> pool;
+        const std::size_t per = (m + threads - 1) / threads;
+        for (unsigned t = 1; t < threads && t * per < m; ++t) pool.emplace_back(work, t * per, std::min(m, (t + 1) * per));
+        work(0, std::min(m, per));
+        pool.clear();  // join
+        if (!sink(std::span<const SweepPoint>(buf.data(), m))) return;
+    }
+}
+
+}  // namespace midair
