@@ -10,7 +10,7 @@
 // Den = cos^2(phi) P1 + p c0^2 (sin phi + cos^2(phi) atanh(sin phi)), finite at 90 deg.
 #include "midair/exact.hpp"
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint.hpp>
@@ -31,15 +31,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double rad2deg = 180 / pi;
 
-// Quadrature tolerance on Boost's error estimate, relative to each piece's L1 norm. The
-// estimate |K21 - G10| measures the error of the 10-point Gauss rule, while the 21-point
-// Kronrod result is returned, which on these analytic integrands is far more accurate: a
-// tolerance of 1e-11 yields results within a few ulps of the 30-digit reference
-// (tests/test_exact_reference.cpp). A tighter one only makes the recursion chase the
-// rounding floor of the estimate (measured: 1e-12 is 300x slower, no more accurate).
-constexpr double quad_tol = 1e-11;
-constexpr unsigned quad_depth = 12;
-
 /// atanh(s) for 0 <= s < 1, accurate as s -> 1 (given c = sqrt(1 - s^2) accurately).
 double atanh_sc(double s, double c) { return s < 0.5 ? std::atanh(s) : std::log1p(s) - std::log(c); }
 
@@ -51,24 +42,57 @@ double f_divdiff(double u, double v) {
     return first + sigma * detail::asinh_ratio((v - u) * sigma);
 }
 
+// Quadrature: a fixed 20-point Gauss-Legendre rule (Boost's precomputed nodes) on pieces
+// graded geometrically away from the nearest singularity s of the integrand (a complex
+// zero of Den just off the real axis, or the logarithmic point at -90 deg): each piece is
+// no longer than its distance to s. An n-point rule converges like rho^(-2n), rho the
+// Bernstein ellipse parameter; distance >= length gives rho >= 2 + sqrt(5) = 4.24 and
+// rho^(-40) < 1e-25, far below rounding. The integrands of one interval are evaluated in
+// one pass, sharing V(theta). (tests/test_exact_reference.cpp measures the result.)
+using GL = boost::math::quadrature::gauss<double, 20>;
+
+struct V3 {
+    double x = 0, y = 0, t = 0;
+    V3 operator+(const V3& o) const { return {x + o.x, y + o.y, t + o.t}; }
+    V3 operator*(double w) const { return {x * w, y * w, t * w}; }
+    V3& operator+=(const V3& o) { return *this = *this + o; }
+};
+
+/// The 20-point Gauss-Legendre rule on [a, b] with Boost's nodes (20 is even: the nodes
+/// come in pairs +-x, none at the centre).
 template <class F>
-double gk(F f, double a, double b) {
-    return boost::math::quadrature::gauss_kronrod<double, 21>::integrate(f, a, b, quad_depth, quad_tol);
+V3 gauss_legendre(F f, double a, double b) {
+    const auto& x = GL::abscissa();
+    const auto& w = GL::weights();
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    V3 sum;
+    for (std::size_t i = 0; i < x.size(); ++i) sum += (f(c + h * x[i]) + f(c - h * x[i])) * w[i];
+    return sum * h;
 }
 
-/// Integral over [a, b] split geometrically toward a where a layer of width w sits there:
-/// pieces [a, a + w], [a + w, a + 4w], ... so that each piece sees a smooth integrand.
+/// Integral of f over [a, b], pieces graded away from the singular point s outside the
+/// interval (s <= a: pieces grow from a; s >= b: they grow from b).
 template <class F>
-double integrate_layered(F f, double a, double b, double w) {
-    double len = b - a;
-    if (!(w > 0) || w >= len / 4) return gk(f, a, b);
-    double sum = 0, lo = a, hi = a + w;
-    while (hi < b) {
-        sum += gk(f, lo, hi);
-        lo = hi;
-        hi = a + 4 * (hi - a);
+V3 graded(F f, double a, double b, double s) {
+    V3 sum;
+    if (!(b > a)) return sum;
+    const double min_len = (b - a) * 1e-12;  // s on the interval's end: still terminates
+    if (s <= a) {
+        for (double lo = a; lo < b;) {
+            double hi = lo + std::max(lo - s, min_len);
+            if (hi > b || b - hi < 0.25 * (hi - lo)) hi = b;
+            sum += gauss_legendre(f, lo, hi);
+            lo = hi;
+        }
+    } else {
+        for (double hi = b; hi > a;) {
+            double lo = hi - std::max(s - hi, min_len);
+            if (lo < a || lo - a < 0.25 * (hi - lo)) lo = a;
+            sum += gauss_legendre(f, lo, hi);
+            hi = lo;
+        }
     }
-    return sum + gk(f, lo, b);
+    return sum;
 }
 
 struct Flight {
@@ -126,15 +150,17 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     const double th0r = launch.angle_deg * (pi / 180);  // theta0 in radians
     const double W2 = V0 * V0 * c0 * c0;                 // V^2 = W2 / Den
 
-    // ascending: delta in [0, theta0]; boundary layer at delta = 0 of width about
-    // c0 / (1 + 2 p) (heavy drag, near-vertical throws)
-    const double w_up = c0 / (4 * (1 + 2 * p));
-    auto xa_f = [&](double d) { double cs, tn; return W2 / F.den_up(d, cs, tn); };
-    auto ya_f = [&](double d) { double cs, tn; double den = F.den_up(d, cs, tn); return W2 / den * tn; };
-    auto ta_f = [&](double d) { double cs, tn; double den = F.den_up(d, cs, tn); return V0 * c0 / (std::sqrt(den) * cs); };
-    const double x_a = integrate_layered(xa_f, 0.0, th0r, w_up) / g;
-    const double H = integrate_layered(ya_f, 0.0, th0r, w_up) / g;
-    const double t_a = integrate_layered(ta_f, 0.0, th0r, w_up) / g;
+    // ascending: delta in [0, theta0]. Den has a complex zero at delta ~ -c0/(2p) (heavy
+    // drag) or ~ -c0 (near vertical): pieces graded from delta = 0 away from it.
+    const double s_up = -0.5 * c0 / (1 + 2 * p);
+    auto up_f = [&](double d) {
+        double cs, tn;
+        double den = F.den_up(d, cs, tn);
+        double V2 = W2 / den;
+        return V3{V2, V2 * tn, V0 * c0 / (std::sqrt(den) * cs)};
+    };
+    const V3 up = graded(up_f, 0.0, th0r, s_up);
+    const double x_a = up.x / g, H = up.y / g, t_a = up.t / g;
 
     // descending: phi = -theta. The impact angle is solved for in phi when it is below 45
     // degrees and in psi = 90 deg - phi otherwise, so that the unknown keeps its relative
@@ -146,40 +172,67 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     auto sc = [by_psi](double v) {
         return by_psi ? std::pair(std::cos(v), std::sin(v)) : std::pair(std::sin(v), std::cos(v));
     };
-    auto den = [&](double v) { auto [sp, cp] = sc(v); return F.den_down_sc(sp, cp); };
-    auto yd_f = [&](double v) { auto [sp, cp] = sc(v); return W2 / F.den_down_sc(sp, cp) * (sp / cp); };
-    auto xd_f = [&](double v) { return W2 / den(v); };
-    auto td_f = [&](double v) { auto [sp, cp] = sc(v); return V0 * c0 / (std::sqrt(F.den_down_sc(sp, cp)) * cp); };
-    const double w_down = 0.25 * c0 * std::min(1.0, std::sqrt(p / F.P1)) + 1e-300;
-    // (1/g) times the integral from the apex (phi = 0) to v
-    auto descent = [&](auto f, double v) {
-        return (by_psi ? integrate_layered(f, v, pi / 2, w_down) : gk(f, 0.0, v)) / g;
+    // the integrands x, y, t at the variable v (one evaluation of V for all three)
+    auto down_f = [&](double v) {
+        auto [sp, cp] = sc(v);
+        double den = F.den_down_sc(sp, cp);
+        double V2 = W2 / den;
+        return V3{V2, V2 * (sp / cp), V0 * c0 / (std::sqrt(den) * cp)};
     };
+    // Singular points of the descending integrands: phi = 90 deg (the log of atanh, and
+    // Den's zeros at psi = +-i c0 sqrt(p/P1)), and the real zero of Den beyond the launch,
+    // theta* > theta0, i.e. phi = -theta* < -theta0, close to the apex for small theta0.
+    // Pieces are graded away from both: from the lower end of [lo, hi] away from s_lo,
+    // from the upper end away from s_hi, meeting in the middle.
+    const double s_lo = by_psi ? 0.0 : -th0r, s_hi = by_psi ? pi / 2 + th0r : pi / 2;
+    auto piecewise = [&](double lo, double hi) {
+        double mid = 0.5 * (lo + hi);
+        return graded(down_f, lo, mid, s_lo) + graded(down_f, mid, hi, s_hi);
+    };
+    // (1/g) times the integral from the apex (phi = 0) to v
+    auto descent = [&](double v) { return (by_psi ? piecewise(v, pi / 2) : piecewise(0.0, v)) * (1 / g); };
 
-    // impact: (1/g) int V^2 tan(phi) dphi from 0 to phi_d equals H; bracketed Newton
+    // impact: Yd(v) = H, Yd = (1/g) int V^2 tan(phi) dphi from the apex. Newton's method
+    // (Boost), kept in a bracket, from the analytic model's angle. The functor integrates
+    // only from the previous iterate to the new one, so late iterations cost one piece.
     double v_guess = by_psi ? pi / 2 - phi_guess : phi_guess;
+    const double sgn = by_psi ? -1 : 1;  // dYd/dv has the sign of sgn
+    double v_cur = v_guess;
+    double Y_cur = descent(v_cur).y;
+    auto Yd = [&](double v) {
+        if (v != v_cur) {
+            double lo = std::min(v, v_cur), hi = std::max(v, v_cur);
+            double piece = piecewise(lo, hi).y / g;
+            Y_cur += (v > v_cur ? sgn : -sgn) * piece;
+            v_cur = v;
+        }
+        return Y_cur;
+    };
     double v_lo, v_hi;
     if (by_psi) {
         v_lo = 1e-3 * v_guess, v_hi = pi / 2;
-        while (descent(yd_f, v_lo) < H) v_lo *= 1e-3;
+        while (descent(v_lo).y < H) v_lo *= 1e-3;
     } else {
         v_lo = 0, v_hi = std::min(4 * v_guess, pi / 2 * (1 - 1e-9));
-        while (descent(yd_f, v_hi) < H) v_hi = 0.5 * (v_hi + pi / 2);
+        while (descent(v_hi).y < H) v_hi = 0.5 * (v_hi + pi / 2);
     }
-    const double sgn = by_psi ? -1 : 1;  // d(descent)/dv
-    auto fn = [&](double v) { return std::pair<double, double>(descent(yd_f, v) - H, sgn * yd_f(v) / g); };
+    auto fn = [&](double v) {
+        auto [sp, cp] = sc(v);
+        double dY = W2 / F.den_down_sc(sp, cp) * (sp / cp) / g;
+        return std::pair<double, double>(Yd(v) - H, sgn * dY);
+    };
     std::uintmax_t iters = 60;
     const double vd = boost::math::tools::newton_raphson_iterate(fn, v_guess, v_lo, v_hi, 50, iters);
     const double phid = by_psi ? pi / 2 - vd : vd;
 
-    const double L = x_a + descent(xd_f, vd);
-    const double T = t_a + descent(td_f, vd);
-    // asymptote x(-90 deg) = L + (1/g) int_(phi_d)^(90 deg) V^2, by tanh-sinh in psi,
-    // which copes with the endpoint psi = 0
+    const V3 down = descent(vd);
+    const double L = x_a + down.x, T = t_a + down.t;
+    // asymptote x(-90 deg) = L + (1/g) int_0^psid V^2 dpsi, by tanh-sinh in psi, which
+    // copes with the logarithmic endpoint psi = 0
     static thread_local boost::math::quadrature::tanh_sinh<double> ts;  // abscissae computed once
     auto xas_f = [&](double psi) { return W2 / F.den_down_sc(std::cos(psi), std::sin(psi)); };
     const double psid = by_psi ? vd : pi / 2 - vd;
-    const double xas = L + ts.integrate(xas_f, 0.0, psid, quad_tol) / g;
+    const double xas = L + ts.integrate(xas_f, 0.0, psid, 1e-13) / g;
 
     r.range = L;
     r.apex_x = x_a;

@@ -9,6 +9,7 @@
 
 #include "midair/characteristics.hpp"
 #include "midair/error.hpp"
+#include "midair/rk4.hpp"
 
 namespace midair {
 namespace {
@@ -85,6 +86,7 @@ std::optional<double> speed_for_range(double range, const Launch& launch, Model 
     // the largest speed of the domain at this k
     double vmax = 1e6;
     if (launch.k > 0) vmax = std::min(vmax, std::sqrt(max_drag_parameter / launch.k) * (1 - 1e-15));
+    if (m == Model::rk4 && launch.k > 0) vmax = std::min(vmax, rk4_max_rate_step / (launch.g * launch.k * o.rk4_step) * (1 - 1e-12));
     auto f = [&](double v) {
         Launch x = launch;
         x.v0 = v;
@@ -116,7 +118,8 @@ std::optional<double> drag_for_range(double range, const Launch& launch, Model m
     if (f0 < 0) return std::nullopt;
     if (f0 == 0) return 0.0;
     // k is solved in log space: ranges span decades of k
-    const double kmax = max_drag_parameter / (launch.v0 * launch.v0);
+    double kmax = max_drag_parameter / (launch.v0 * launch.v0);
+    if (m == Model::rk4) kmax = std::min(kmax, rk4_max_rate_step / (launch.g * launch.v0 * o.rk4_step) * (1 - 1e-12));
     double fmax = f(kmax);
     if (fmax > 0) return std::nullopt;
     double khi = 1e-300 + kmax, klo = kmax;

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "angles.hpp"
+#include <fmt/format.h>
+
 #include "midair/error.hpp"
 
 namespace midair {
@@ -75,6 +77,11 @@ constexpr double rad2deg = 180 / std::numbers::pi;
 Characteristics solve_rk4(const Launch& launch, double h) {
     validate(launch);
     check_step(h);
+    const double rate = launch.g * launch.k * launch.v0;
+    if (h * rate > rk4_max_rate_step)
+        throw invalid_input("step", format_value(h),
+                            fmt::format("at most {:.6g} s for this launch (g k v0 step <= {}; rk4 is unstable beyond)",
+                                        rk4_max_rate_step / rate, rk4_max_rate_step));
     const System f{launch.g, launch.k};
     Characteristics r;
     r.model = Model::rk4;
@@ -108,13 +115,13 @@ Characteristics solve_rk4(const Launch& launch, double h) {
     }
     if (launch.k == 0) return r;
     // asymptote: continue until the remaining drift vx / (g sqrt k) is below 1e-12 of x
-    const double rate = launch.g * std::sqrt(launch.k);
+    const double decay = launch.g * std::sqrt(launch.k);
     for (long n = 0; n < 100000000; ++n) {
-        double tail = s[2] / rate;
+        double tail = s[2] / decay;
         if (tail <= 1e-12 * std::fabs(s[0]) || s[2] <= 0) break;
         s = rk4_step(f, s, h);
     }
-    r.asymptote_x = s[0] + s[2] / rate;
+    r.asymptote_x = s[0] + s[2] / decay;
     return r;
 }
 

@@ -1,6 +1,9 @@
 // The real midair binary: exit status, stdout and stderr for good and bad input.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -24,10 +27,20 @@ std::string slurp(const std::string& path) {
 
 RunResult run(const std::string& args) {
     static int counter = 0;
-    std::string base = std::string(MIDAIR_TEST_TMP) + "/cli" + std::to_string(counter++);
+    // per process and call: CTest runs the tests of this file in parallel processes
+    std::string base = std::string(MIDAIR_TEST_TMP) + "/cli" + std::to_string(getpid()) + "_" + std::to_string(counter++);
     std::string cmd = std::string(MIDAIR_BIN) + " " + args + " >" + base + ".out 2>" + base + ".err";
     int rc = std::system(cmd.c_str());
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(base + ".out"), slurp(base + ".err")};
+}
+
+std::string fmt_args(const char* f, ...) {
+    char buf[512];
+    va_list ap;
+    va_start(ap, f);
+    std::vsnprintf(buf, sizeof buf, f, ap);
+    va_end(ap);
+    return buf;
 }
 
 int lines(const std::string& s) {
@@ -146,6 +159,69 @@ TEST(Cli, PaperReproducesTable1) {
     EXPECT_EQ(pj["paper_numeric_off_count"], 6);
     RunResult m = run("paper --format markdown");
     EXPECT_NE(m.out.find("| quantity |"), std::string::npos);
+}
+
+TEST(Cli, OptimalAnglesInverse) {
+    RunResult o = run("optimal --v0 55 --ball baseball --format json");
+    ASSERT_EQ(o.status, 0) << o.err;
+    auto oj = nlohmann::json::parse(o.out);
+    EXPECT_NEAR(oj["angle"].get<double>(), 38.7, 0.05);  // Table 2, analytic
+    EXPECT_NEAR(oj["range"].get<double>(), 139.4, 0.05);
+    RunResult a = run("angles --range 60 --v0 70 --ball tennis --format json");
+    ASSERT_EQ(a.status, 0) << a.err;
+    auto aj = nlohmann::json::parse(a.out);
+    EXPECT_TRUE(aj["reachable"].get<bool>());
+    EXPECT_EQ(aj["angles"].size(), 2u);
+    EXPECT_TRUE(aj.contains("max_range"));
+    // unreachable: exit 1, JSON with reachable false, a message naming the maximum range
+    RunResult u = run("angles --range 200 --v0 70 --ball tennis --format json");
+    EXPECT_EQ(u.status, 1);
+    EXPECT_FALSE(nlohmann::json::parse(u.out)["reachable"].get<bool>());
+    EXPECT_NE(u.err.find("maximum range 85.14"), std::string::npos) << u.err;
+    RunResult ut = run("angles --range 200 --v0 70 --ball tennis");
+    EXPECT_EQ(ut.status, 1);
+    EXPECT_EQ(ut.out, "");
+    // inverse for the speed, then solve with it: the range comes back
+    RunResult i = run("inverse --range 100 --angle 30 --k 0.002 --model exact --format json");
+    ASSERT_EQ(i.status, 0) << i.err;
+    auto ij = nlohmann::json::parse(i.out);
+    EXPECT_EQ(ij["solved"], "v0");
+    for (const char* key : {"v0", "angle", "k", "range"}) EXPECT_TRUE(ij.contains(key)) << key;
+    RunResult back = run(fmt_args("solve --v0 %.17g --angle 30 --k 0.002 --model exact --format json", ij["v0"].get<double>()));
+    EXPECT_NEAR(nlohmann::json::parse(back.out)["range"].get<double>() / 100, 1.0, 1e-10);
+    RunResult ik = run("inverse --range 100 --v0 60 --angle 30 --model exact --format json");
+    EXPECT_EQ(nlohmann::json::parse(ik.out)["solved"], "k");
+    RunResult iu = run("inverse --range 1000 --v0 60 --angle 30");
+    EXPECT_EQ(iu.status, 1);
+    expect_usage_error("inverse --range 100 --v0 60 --angle 30 --k 0.001", "--range", "exactly two");
+    expect_usage_error("angles --range -5 --v0 70 --ball tennis", "--range", "> 0");
+}
+
+TEST(Cli, SweepContourNomogram) {
+    RunResult s = run("sweep --v0 50 --angle 1:89:500 --k 1e-4:1e-2:500:log");
+    ASSERT_EQ(s.status, 0) << s.err;
+    EXPECT_EQ(s.err, "");  // not a terminal: no progress bar
+    std::stringstream ss(s.out);
+    std::string line;
+    std::getline(ss, line);
+    EXPECT_EQ(line, "v0,angle,k,range,apex_x,max_height,flight_time,ascent_time,impact_angle,asymptote_x");
+    int rows = 0;
+    while (std::getline(ss, line)) ++rows;
+    EXPECT_EQ(rows, 250000);
+    // a row read back equals solve at the same point (numbers round-trip exactly)
+    RunResult one = run("solve --v0 50 --angle 1 --k 1e-4 --format json");
+    auto j = nlohmann::json::parse(one.out);
+    std::string first = s.out.substr(s.out.find('\n') + 1, s.out.find('\n', s.out.find('\n') + 1) - s.out.find('\n') - 1);
+    EXPECT_NE(first.find(fmt_args("%s", j["range"].dump().c_str())), std::string::npos) << first << " vs " << j["range"].dump();
+    expect_usage_error("sweep --v0 50 --angle 1:89 --k 0.001", "--angle", "start:stop:count");
+    expect_usage_error("sweep --v0 50 --angle 1:95:10 --k 0.001", "--angle", "95");
+    expect_usage_error("sweep --v0 50 --angle 10 --k 0:1:5:log", "--k", "log");
+    RunResult c = run("contour --range 130 --v0 50 --angle 10:80:8");
+    ASSERT_EQ(c.status, 0) << c.err;
+    EXPECT_EQ(c.out.substr(0, 14), "angle,k,vterm\n");
+    RunResult n = run("nomogram --format csv");
+    ASSERT_EQ(n.status, 0);
+    EXPECT_EQ(lines(n.out), 57);  // header + 7 lines x 8 speeds
 }
 
 }  // namespace

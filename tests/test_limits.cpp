@@ -129,8 +129,8 @@ TEST(Trajectory, ExactSamplesAgreeWithQuadrature) {
 TEST(Rk4, ConvergesAtFourthOrder) {
     Launch l{80, 45, 0.022, 9.81};
     double exact = solve_exact(l).range;
-    double e1 = std::fabs(solve_rk4(l, 0.02).range - exact);
-    double e2 = std::fabs(solve_rk4(l, 0.01).range - exact);
+    double e1 = std::fabs(solve_rk4(l, 0.004).range - exact);  // g k v0 h = 0.07: stable
+    double e2 = std::fabs(solve_rk4(l, 0.002).range - exact);
     EXPECT_GT(e1 / e2, 10.0);
     EXPECT_LT(e1 / e2, 24.0);
     EXPECT_LT(std::fabs(solve_rk4(l).range / exact - 1), 1e-8);  // default step 1 ms

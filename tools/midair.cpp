@@ -957,7 +957,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s: %s\n", sub_name.c_str(), e.message.c_str());
         return 1;
     } catch (const midair::invalid_input& e) {
-        std::fprintf(stderr, "%s: %s\n", sub_name.c_str(), e.what());
+        // an option's check that only the model can make (the rk4 step's stability limit)
+        std::fprintf(stderr, "%s: --%s = %s: must be %s\n", sub_name.c_str(), e.parameter().c_str(), e.value().c_str(), e.valid_range().c_str());
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: internal error: %s\n", sub_name.c_str(), e.what());

@@ -3,11 +3,14 @@
 // Method: the angle theta of the velocity is the independent variable. The speed V(theta)
 // is explicit, formula (2), and x, y, t are the quadratures (3):
 //   x = (1/g) int V^2 dtheta,  y = (1/g) int V^2 tan(theta) dtheta,  t = (1/g) int V/cos(theta) dtheta
-// from theta to theta0. They are evaluated by adaptive Gauss-Kronrod quadrature
-// (Boost.Math), on intervals split geometrically where the integrand has a boundary layer
-// (large p = k V0^2 near theta0, and theta0 near 90 deg). The impact angle solves
-// y(theta_d) = 0 by bracketed Newton iteration (Boost.Math), with dy/dtheta =
-// -V^2 tan(theta)/g; the asymptote is x(-90 deg), by tanh-sinh quadrature.
+// from theta to theta0. They are evaluated by a fixed 20-point Gauss-Legendre rule (Boost's
+// nodes) on pieces graded geometrically away from the integrands' singular points (the
+// real zero of the denominator of (2) beyond theta0, which makes a boundary layer for
+// large p = k V0^2, and -90 deg, which does for near-vertical throws), each piece no
+// longer than its distance to them, so that the rule is exact to rounding; one pass
+// evaluates x, y and t together. The impact angle solves y(theta_d) = 0 by bracketed
+// Newton iteration (Boost.Math), with dy/dtheta = -V^2 tan(theta)/g, integrating only
+// between successive iterates; the asymptote is x(-90 deg), by tanh-sinh quadrature.
 // The vertical throw (theta0 = 90) and k = 0 have closed forms, used there.
 //
 // Accuracy: relative error below 1e-10 on L, x_a, H, T, t_a, theta_d and below 1e-8 on

@@ -21,7 +21,14 @@
 
 namespace midair {
 
-/// Throws midair::invalid_input for an input outside the domain or a step outside (0, 1] s.
+/// Fixed-step RK4 is stable for the drag's rate 2 g k V only while the rate times the step
+/// stays below 2.78, and accurate only well below that: solve_rk4 rejects launches with
+/// g k V0 step > rk4_max_rate_step (midair::invalid_input naming "step" and its limit)
+/// instead of returning a meaningless number.
+inline constexpr double rk4_max_rate_step = 0.1;
+
+/// Throws midair::invalid_input for an input outside the domain, a step outside (0, 1] s,
+/// or a step above rk4_max_rate_step / (g k V0).
 Characteristics solve_rk4(const Launch& launch, double step = 1e-3);
 
 /// n >= 2 points equally spaced in time from launch to the rk4 model's impact.

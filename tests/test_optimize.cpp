@@ -1,0 +1,167 @@
+// Optimal angle, angles for a range, inverse problems, sweeps (issue: Table 2, Figures 4,
+// 5, 7). References: the paper's Table 2, an independent mpmath optimization
+// (tests/data/optimal_reference.csv), and round trips through solve().
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "midair/midair.hpp"
+
+namespace {
+
+using namespace midair;
+
+const Model all_models[] = {Model::analytic, Model::exact, Model::rk4, Model::parabolic};
+
+// Table 2's analytic row, to the printed digits (half a unit of the last digit).
+TEST(Optimal, Table2AnalyticRow) {
+    struct R {
+        double v0, k, angle, range;
+    } rows[] = {{55, 0.000625, 38.7, 139.4}, {70, 0.002, 32.4, 85.1}, {80, 0.022, 24.1, 14.2}};
+    for (auto r : rows) {
+        auto o = optimal_angle({r.v0, 45, r.k, 9.81}, Model::analytic);
+        EXPECT_NEAR(o.angle, r.angle, 0.05) << r.v0;
+        EXPECT_NEAR(o.range, r.range, 0.05) << r.v0;
+    }
+}
+
+// Against the mpmath optimization of the printed formulas and of the exact solution:
+// the angle to 1e-6 deg and the range to 1e-9 relative (the issue's requirements; the
+// refinement by the root of dL/dtheta reaches ~1e-10 deg, Brent alone only ~1e-6).
+TEST(Optimal, AgainstHighPrecisionOptimization) {
+    std::ifstream in(std::string(MIDAIR_TEST_DATA) + "/optimal_reference.csv");
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line.rfind("case", 0) == 0) continue;
+        std::stringstream ss(line);
+        std::string name, v0, k, model, angle, range;
+        std::getline(ss, name, ',');
+        std::getline(ss, v0, ',');
+        std::getline(ss, k, ',');
+        std::getline(ss, model, ',');
+        std::getline(ss, angle, ',');
+        std::getline(ss, range, ',');
+        auto o = optimal_angle({std::stod(v0), 45, std::stod(k), 9.81}, *parse_model(model));
+        EXPECT_NEAR(o.angle, std::stod(angle), 1e-6) << name << " " << model;
+        EXPECT_NEAR(o.range / std::stod(range), 1.0, 1e-9) << name << " " << model;
+        ++n;
+    }
+    EXPECT_GE(n, 8);
+}
+
+// Both angles round-trip through solve for every model, also within 1e-7 of the maximum
+// range (where the two roots merge) and for a tiny range (high angle near vertical).
+TEST(Angles, RoundTripEveryModel) {
+    const Launch base{70, 45, 0.002, 9.81};
+    for (Model m : all_models) {
+        auto opt = optimal_angle(base, m);
+        for (double target : {60.0, opt.range * (1 - 1e-7), 1e-3}) {
+            auto a = angles_for_range(target, base, m);
+            ASSERT_TRUE(a.reachable) << to_string(m) << " " << target;
+            EXPECT_LT(a.low, opt.angle);
+            EXPECT_GT(a.high, opt.angle);
+            for (double angle : {a.low, a.high}) {
+                Launch l = base;
+                l.angle_deg = angle;
+                // 1e-10 relative: TOMS 748 stops at a bracket of a few ulps in the angle;
+                // near the maximum the slope is small but the target is then far from 0.
+                // Near 90 deg L is proportional to 90 - angle, so the angle's own ulp in
+                // degrees limits L to 2 ulp(90) / (90 - angle) relative: allowed on top.
+                double lim = 1e-10 + 2 * (std::nextafter(90.0, 100.0) - 90.0) / (90 - angle);
+                EXPECT_NEAR(solve(l, m).range / target, 1.0, lim) << to_string(m) << " " << target << " " << angle;
+            }
+        }
+        // near the maximum both roots are close to the optimum: |dtheta| ~ sqrt(2e-7 / 4) rad
+        auto near = angles_for_range(opt.range * (1 - 1e-7), base, m);
+        EXPECT_LT(near.high - near.low, 0.1);
+        EXPECT_GT(angles_for_range(1e-3, base, m).high, 89.99);
+    }
+}
+
+TEST(Angles, Unreachable) {
+    auto a = angles_for_range(200, {70, 45, 0.002, 9.81}, Model::analytic);
+    EXPECT_FALSE(a.reachable);
+    EXPECT_NEAR(a.max.range, 85.14, 0.01);
+    EXPECT_THROW(angles_for_range(-1, {70, 45, 0.002, 9.81}, Model::analytic), invalid_input);
+}
+
+// The paper reads 9 and 63 deg (tennis), 7 and 77 deg (baseball) off its Figure 4; the
+// notes compute 8.9/63.0 and 7.3/76.5 from the formulas.
+TEST(Angles, PaperSixtyMetres) {
+    auto t = angles_for_range(60, {70, 45, 0.002, 9.81}, Model::analytic);
+    EXPECT_NEAR(t.low, 8.9, 0.05);
+    EXPECT_NEAR(t.high, 63.0, 0.05);
+    auto b = angles_for_range(60, {55, 45, 0.000625, 9.81}, Model::analytic);
+    EXPECT_NEAR(b.low, 7.3, 0.05);
+    EXPECT_NEAR(b.high, 76.5, 0.05);
+}
+
+TEST(Inverse, SpeedAndDragRoundTrip) {
+    for (Model m : all_models) {
+        auto v = speed_for_range(100, {1, 30, 0.002, 9.81}, m);
+        ASSERT_TRUE(v) << to_string(m);
+        EXPECT_NEAR(solve({*v, 30, 0.002, 9.81}, m).range / 100, 1.0, 1e-10) << to_string(m);
+        if (m == Model::parabolic) continue;  // the parabola does not depend on k
+        auto k = drag_for_range(100, {60, 30, 0, 9.81}, m);
+        ASSERT_TRUE(k) << to_string(m);
+        EXPECT_NEAR(solve({60, 30, *k, 9.81}, m).range / 100, 1.0, 1e-10) << to_string(m);
+    }
+    // a measured throw: the drag recovered from its range is the drag that made it
+    double L = solve_exact({40, 35, 0.0013, 9.81}).range;
+    EXPECT_NEAR(*drag_for_range(L, {40, 35, 0, 9.81}, Model::exact) / 0.0013, 1.0, 1e-9);
+}
+
+TEST(Rk4, RejectsUnstableSteps) {
+    // shuttlecock smashed at 1e4 m/s: g k v0 = 2158 /s, so 1 ms is far past stability
+    EXPECT_THROW(solve_rk4({1e4, 30, 0.022, 9.81}), invalid_input);
+    EXPECT_NO_THROW(solve_rk4({1e4, 30, 0.022, 9.81}, 1e-5));
+}
+
+TEST(Inverse, Unreachable) {
+    // more than the drag-free range: no k >= 0 reaches it
+    EXPECT_FALSE(drag_for_range(1000, {60, 30, 0, 9.81}, Model::exact));
+    // with drag the range grows only logarithmically in V0; the domain caps k V0^2
+    EXPECT_FALSE(speed_for_range(1e7, {1, 30, 0.022, 9.81}, Model::analytic));
+}
+
+// A sweep gives exactly what solve gives at each point, in order, on several threads.
+TEST(Sweep, EqualsSolvePointByPoint) {
+    SweepSpec s;
+    s.v0 = {10, 80, 3, false};
+    s.angle = {1, 89, 7, false};
+    s.k = {1e-4, 1e-2, 5, true};
+    std::vector<SweepPoint> got;
+    sweep(s, 2, [&](std::span<const SweepPoint> b) {
+        got.insert(got.end(), b.begin(), b.end());
+        return true;
+    });
+    ASSERT_EQ(got.size(), 105u);
+    EXPECT_EQ(got[0].launch.k, 1e-4);
+    EXPECT_EQ(got[4].launch.k, 1e-2);  // log axis ends exactly at stop
+    EXPECT_EQ(got[5].launch.angle_deg, 1 + 88.0 / 6);
+    for (const auto& p : got) {
+        auto c = solve_analytic(p.launch);
+        EXPECT_EQ(c.range, p.result.range);
+        EXPECT_EQ(c.asymptote_x, p.result.asymptote_x);
+    }
+}
+
+TEST(Sweep, StopsWhenTheSinkSaysSoAndValidatesCorners) {
+    SweepSpec s;
+    s.v0 = {50, 50, 1, false};
+    s.angle = {1, 89, 100, false};
+    s.k = {1e-4, 1e-2, 200, false};
+    std::size_t seen = 0;
+    sweep(s, 2, [&](std::span<const SweepPoint> b) {
+        seen += b.size();
+        return false;
+    });
+    EXPECT_EQ(seen, 8192u);  // one block
+    s.k.stop = 1e9;          // k v0^2 beyond the domain at a corner
+    EXPECT_THROW(sweep(s, 2, [](auto) { return true; }), invalid_input);
+}
+
+}  // namespace
