@@ -10,7 +10,8 @@ packages=(
   libboost-dev                            # Boost.Math quadrature and roots, Boost.Odeint
   libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev           # tests, benchmarks
-  python3 python3-mpmath                  # scripts/gen_reference.py (reference data)
+  python3 python3-mpmath                  # scripts/gen_reference.py (reference data), figure tests
+  gnuplot-nox                             # figures (midair plot, midair paper --figures)
 )
 missing=()
 for p in "${packages[@]}"; do

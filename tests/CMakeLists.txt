@@ -15,10 +15,14 @@ gtest_discover_tests(midair_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(midair_cli_tests test_cli.cpp)
 target_compile_definitions(midair_cli_tests PRIVATE MIDAIR_BIN="$<TARGET_FILE:midair_cli>" MIDAIR_TEST_TMP="${MIDAIR_TEST_TMP}")
-target_link_libraries(midair_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json midair_warnings)
+target_link_libraries(midair_cli_tests PRIVATE midair::midair GTest::gtest_main nlohmann_json::nlohmann_json midair_warnings)
 add_dependencies(midair_cli_tests midair_cli)
 gtest_discover_tests(midair_cli_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME consumer_find_package
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/consumer-work)
 set_tests_properties(consumer_find_package PROPERTIES PASS_REGULAR_EXPRESSION "L = 137\\.03")
+
+add_test(NAME figures_paper_and_plot
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh $<TARGET_FILE:midair_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figures-work)
+set_tests_properties(figures_paper_and_plot PROPERTIES PASS_REGULAR_EXPRESSION "figures: all checks passed")

@@ -10,6 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "midair/midair.hpp"
 
 namespace {
 
@@ -222,6 +225,52 @@ TEST(Cli, SweepContourNomogram) {
     RunResult n = run("nomogram --format csv");
     ASSERT_EQ(n.status, 0);
     EXPECT_EQ(lines(n.out), 57);  // header + 7 lines x 8 speeds
+}
+
+// Figure data agree with the models' own outputs: Figure 4's baseball curve is L(theta0)
+// of the formulas, Figure 7's points are optimal_angle (data written with 10 digits).
+TEST(Cli, FigureDataAgreeWithModels) {
+    std::string dir = std::string(MIDAIR_TEST_TMP) + "/figs" + std::to_string(getpid());
+    RunResult r = run("paper --figures " + dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto blocks = [&](const std::string& file) {
+        std::ifstream in(dir + "/" + file);
+        std::vector<std::vector<std::vector<double>>> out(1);
+        std::string line;
+        int blank = 0;
+        while (std::getline(in, line)) {
+            if (line.empty()) {
+                if (++blank == 2 ) out.emplace_back();
+                continue;
+            }
+            blank = 0;
+            if (line[0] == '#') continue;
+            std::stringstream ss(line);
+            std::vector<double> row;
+            double v;
+            while (ss >> v) row.push_back(v);
+            out.back().push_back(row);
+        }
+        return out;
+    };
+    auto f4 = blocks("fig4.dat");
+    ASSERT_GE(f4.size(), 4u);
+    ASSERT_EQ(f4[0].size(), 180u);
+    for (const auto& row : f4[0]) {
+        double L = midair::solve_analytic({55, row[0], 0.000625, 9.81}).range;
+        EXPECT_NEAR(row[1], L, 1e-9 * std::max(1.0, L)) << row[0];
+    }
+    auto f7 = blocks("fig7.dat");
+    ASSERT_GE(f7.size(), 8u);
+    for (int v = 10, i = 0; v <= 80; v += 10, ++i) {
+        auto o = midair::optimal_angle({double(v), 45, 0.000625, 9.81}, midair::Model::analytic);
+        EXPECT_NEAR(f7[0][i][0], o.range, 1e-8 * o.range);
+        EXPECT_NEAR(f7[0][i][1], o.angle, 1e-8 * o.angle);
+    }
+    expect_usage_error("plot trajectory --v0 -1 --angle 45 --ball baseball -o x.svg", "--v0", "(0, 1e6]");
+    expect_usage_error("plot trajectory --v0 55 --angle 45 --ball baseball -o x.gif", "--output", ".svg");
+    expect_usage_error("plot spiral --v0 55 --angle 45 --ball baseball -o x.svg", "kind", "trajectory");
+    expect_usage_error("plot trajectory --v0 55 --angle 45 --ball baseball --models exact,magic -o x.svg", "--models", "magic");
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(midair_cli midair.cpp)
+add_executable(midair_cli midair.cpp plot.cpp figures.cpp)
 set_target_properties(midair_cli PROPERTIES OUTPUT_NAME midair RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(midair_cli PRIVATE midair::midair fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json midair_warnings)
 install(TARGETS midair_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,6 +15,7 @@
 #include <charconv>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <sstream>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,9 @@
 #include <vector>
 
 #include "midair/midair.hpp"
+#include "figures.hpp"
 #include "paper_table1.hpp"
+#include "plot.hpp"
 
 namespace {
 
@@ -480,6 +483,11 @@ std::string run_paper(const std::string& format) {
 
 
 // ------------------------------------------------------------------ issue 3: inverse problems
+/// Exit status 1: a program midair needs (gnuplot) is missing or failed.
+struct ToolMissing {
+    std::string message;
+};
+
 /// Exit status 1 with a message: the request is well formed but has no solution.
 struct Unreachable {
     std::string message;
@@ -829,8 +837,30 @@ int main(int argc, char** argv) {
     nomogram->add_option("--format", format_nomo, "text (default) | csv | json");
     nomogram->footer("Examples:\n  midair nomogram\n  midair nomogram --model exact --format csv\n");
 
+    std::string plot_kind, plot_models = "exact,analytic", plot_out, plot_range, plot_v0s, plot_angles;
+    bool plot_asymptote = false;
+    auto* plotc = app.add_subcommand("plot", "draw trajectory | height-time | range-angle for one or more launches (gnuplot)");
+    plotc->add_option("kind", plot_kind, "trajectory (y(x)) | height-time (y(t)) | range-angle (L(theta0))")->required();
+    add_launch_options(plotc, la, true, Need::optional);
+    plotc->remove_option(plotc->get_option("--v0"));
+    plotc->remove_option(plotc->get_option("--angle"));
+    plotc->remove_option(plotc->get_option("--model"));
+    plotc->add_option("--v0", plot_v0s, "launch speed(s), m/s, comma-separated")->required();
+    plotc->add_option("--angle", plot_angles, "launch angle(s), degrees, comma-separated (not for range-angle)");
+    plotc->add_option("--models", plot_models, "comma-separated models: exact, analytic, parabolic, rk4 (default exact,analytic)");
+    plotc->add_option("-o,--output", plot_out, "output file: .svg, .png or .pdf (script .gp and data .dat beside it)")->required();
+    plotc->add_flag("--asymptote", plot_asymptote, "trajectory: draw the vertical asymptote x_as of formula (7)");
+    plotc->add_option("--range", plot_range, "range-angle: a horizontal line at this range and its two angles marked");
+    plotc->footer("Exact solution as a solid black line, the formulas as a red dotted line (the paper's convention).\n"
+                  "Examples:\n  midair plot trajectory --v0 55 --angle 20,45,70 --ball baseball -o baseball.svg\n"
+                  "  midair plot trajectory --v0 80 --angle 45 --ball shuttlecock --models exact,analytic,parabolic --asymptote -o s.png\n"
+                  "  midair plot height-time --v0 70 --angle 45 --ball tennis -o yt.pdf\n"
+                  "  midair plot range-angle --v0 70 --ball tennis --range 60 -o L.svg\n");
+
     auto* paper = app.add_subcommand("paper", "reproduce the paper's Table 1 and its single-number checks");
     paper->add_option("--format", format_paper, "text (default) | markdown | json");
+    std::string figures_dir;
+    paper->add_option("--figures", figures_dir, "also write Figures 2-8 (SVG, PNG, data, gnuplot script) into this directory");
     paper->footer("Examples:\n  midair paper\n  midair paper --format markdown > table1.md\n  midair paper --format json\n");
 
     std::string sub_name = "midair";
@@ -839,7 +869,7 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
-        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, optimal, angles, inverse, sweep, contour, nomogram, paper (see 'midair --help')\n", argv[1]);
+        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, optimal, angles, inverse, sweep, contour, nomogram, plot, paper (see 'midair --help')\n", argv[1]);
         return 2;
     }
     try {
@@ -867,7 +897,78 @@ int main(int argc, char** argv) {
             if (!m) throw UsageError{fmt::format("--model = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", name)};
             return *m;
         };
-        if (optimal->parsed()) {
+        if (plotc->parsed()) {
+            sub_name = "midair plot";
+            format_choice("kind", plot_kind, {"trajectory", "height-time", "range-angle"});
+            auto ext = std::filesystem::path(plot_out).extension().string();
+            if (ext != ".svg" && ext != ".png" && ext != ".pdf")
+                throw UsageError{fmt::format("--output = '{}': must end in .svg, .png or .pdf", plot_out)};
+            std::vector<midair::Model> models;
+            {
+                std::stringstream ms(plot_models);
+                std::string name;
+                while (std::getline(ms, name, ',')) {
+                    auto m = midair::parse_model(name);
+                    if (!m) throw UsageError{fmt::format("--models = '{}': unknown model '{}'; must be among exact, analytic, parabolic, rk4", plot_models, name)};
+                    models.push_back(*m);
+                }
+            }
+            auto split = [](const std::string& t) {
+                std::vector<std::string> v;
+                std::stringstream ss(t);
+                std::string x;
+                while (std::getline(ss, x, ',')) v.push_back(x);
+                return v;
+            };
+            bool ra = plot_kind == "range-angle";
+            if (!ra && plot_angles.empty()) throw UsageError{"--angle is required for " + plot_kind};
+            if (ra && !plot_angles.empty()) throw UsageError{fmt::format("--angle = {}: range-angle sweeps the angle itself; give none", plot_angles)};
+            std::optional<double> hline;
+            if (!plot_range.empty()) {
+                double r = parse_number("--range", plot_range, "a finite number > 0 (m)");
+                if (!(r > 0 && std::isfinite(r))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", plot_range)};
+                if (!ra) throw UsageError{"--range: only for range-angle"};
+                hline = r;
+            }
+            midair::plot::Panel panel;
+            std::vector<std::pair<double, std::string>> vlines;
+            midair::plot::Series marks{"angles for the range", "points pt 7 ps 1.5 lc rgb '#1f5fbf'", {}};
+            for (const auto& v0s : split(plot_v0s))
+                for (const auto& as : ra ? std::vector<std::string>{"45"} : split(plot_angles)) {
+                    LaunchArgs one = la;
+                    one.v0 = v0s;
+                    one.angle = as;
+                    auto p = parse_launch(one, true);
+                    for (auto m : models) {
+                        std::string label = fmt::format("{} V0 = {:g}{}", midair::to_string(m), p.launch.v0, ra ? "" : fmt::format(", {:g}°", p.launch.angle_deg));
+                        if (ra) {
+                            panel.series.push_back(midair::figures::range_angle(p.launch, m, p.options, 1, label));
+                            if (hline) {
+                                auto a = midair::angles_for_range(*hline, p.launch, m, p.options);
+                                if (a.reachable) marks.rows.push_back({a.low, *hline}), marks.rows.push_back({a.high, *hline});
+                            }
+                        } else {
+                            panel.series.push_back(midair::figures::trajectory(p.launch, m, p.options, plot_kind == "height-time", label));
+                        }
+                    }
+                    if (plot_asymptote && plot_kind == "trajectory" && p.launch.k > 0)
+                        panel.vlines.push_back({*midair::solve_analytic(p.launch).asymptote_x, "x_{as}"});
+                }
+            if (!marks.rows.empty()) panel.series.push_back(marks);
+            panel.hline = hline;
+            panel.xlabel = ra ? "launch angle θ0, degrees" : plot_kind == "height-time" ? "time t, s" : "distance x, m";
+            panel.ylabel = ra ? "range L, m" : "height y, m";
+            panel.extra = ra ? "set xrange [0:90]\nset yrange [0:*]\n" : "set yrange [0:*]\n";
+            if (midair::plot::find_gnuplot().empty()) throw ToolMissing{midair::plot::missing_gnuplot_message()};
+            std::filesystem::path outp(plot_out);
+            std::string dir = outp.has_parent_path() ? outp.parent_path().string() : ".";
+            midair::plot::Figure fig{outp.stem().string(),
+                                     ra ? "Range L(θ0)" : plot_kind == "height-time" ? "Height y(t)" : "Trajectory y(x)", {panel}};
+            std::string err = midair::plot::render(fig, dir, {outp.filename().string()});
+            if (!err.empty()) throw ToolMissing{err};
+            out = fmt::format("wrote {} (script {}.gp, data {}.dat)\n", plot_out, (std::filesystem::path(dir) / fig.name).string(),
+                              (std::filesystem::path(dir) / fig.name).string());
+        } else if (optimal->parsed()) {
             sub_name = "midair optimal";
             format_choice("--format", format_opt, {"text", "json"});
             out = run_optimal(parse_launch(la, true), format_opt);
@@ -947,11 +1048,21 @@ int main(int argc, char** argv) {
         } else if (paper->parsed()) {
             sub_name = "midair paper";
             format_choice("--format", format_paper, {"text", "markdown", "json"});
+            if (!figures_dir.empty()) {
+                if (midair::plot::find_gnuplot().empty()) throw ToolMissing{midair::plot::missing_gnuplot_message()};
+                for (const auto& fig : midair::figures::paper_figures()) {
+                    std::string err = midair::plot::render(fig, figures_dir, {fig.name + ".svg", fig.name + ".png"});
+                    if (!err.empty()) throw ToolMissing{err};
+                }
+            }
             out = run_paper(format_paper);
         }
     } catch (const UsageError& e) {
         std::fprintf(stderr, "%s: %s\n", sub_name.c_str(), e.message.c_str());
         return 2;
+    } catch (const ToolMissing& e) {
+        std::fprintf(stderr, "%s: %s\n", sub_name.c_str(), e.message.c_str());
+        return 1;
     } catch (const Unreachable& e) {
         std::fwrite(e.json.data(), 1, e.json.size(), stdout);
         std::fprintf(stderr, "%s: %s\n", sub_name.c_str(), e.message.c_str());
