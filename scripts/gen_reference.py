@@ -44,33 +44,43 @@ def f_of(th):
     return sin(th) / cos(th) ** 2 + log(tan(th / 2 + pi / 4))
 
 
-def analytic_printed(V0, deg, k, g):
-    V0, k, g = mpf(V0), mpf(k), mpf(g)
+def printed_constants(V0, deg, k):
+    """The notation of (4) and (7) exactly as printed: alpha1, alpha2, b1, b2, theta1,
+    beta0, beta1, beta2, d0, d1 (real; the roots b3, b4, d2 are taken by the callers)."""
+    V0, k = mpf(V0), mpf(k)
     th0 = mpf(deg) * pi / 180
-    if k == 0:  # the formulas divide by k; their k -> 0 limit is the parabola (10)
-        return parabolic(V0, deg, g)
     a1 = 2 * cot(th0) * log(tan(th0 / 2 + pi / 4))
     a2 = 1 / sin(th0) - a1 * cot(th0) / 2
     b1 = (1 + k * V0**2 * sin(th0)) / (a1 * k * V0**2 * cos(th0) ** 2) + tan(th0) / 2
     b2 = a2 / a1
-    b3 = sqrt(mpc(-1 - 4 * b1 * b2))
-    b4 = sqrt(mpc(-1 + 4 * b1 * b2))
-    lam1 = sqrt(1 - tan(th0) / b1 * (1 + b2 * tan(th0)))
-    xa = 2 / (g * k * a1 * b3) * mp.atan(b3 / (2 * b1 * cot(th0) - 1))
-    H = -log(lam1) / (g * k * a2) - xa / (2 * b2)
-    ta = 1 / (g * sqrt(k * a2)) * acos((1 + 2 * b2 * tan(th0) + 4 * b1 * b2 * lam1) / (1 + 4 * b1 * b2))
     th1 = th0 / 2 + pi / 4
-    x1 = xa + 2 / (g * k * a1 * b4) * mp.atan(b4 / (1 + 2 * b1 * cot(th1)))
-    y1 = H + (x1 - xa) / (2 * b2) - 1 / (2 * g * k * a2) * log(abs((b1 + tan(th1) + b2 * tan(th1) ** 2) / b1))
-    lam2 = xa / x1
-    lam3 = H / y1
-    L = x1 * (1 + (lam2 - 1) ** 2 / (lam3 - 1))
     t89 = mpf(89) * pi / 180
     be2 = (f_of(t89) - f_of(th1)) / (tan(t89) - tan(th1)) ** 2 - 2 / (cos(th1) * (tan(t89) - tan(th1)))
     be1 = 2 * (1 - be2 * sin(th1)) / cos(th1)
     be0 = be1 * tan(th1) + be2 * tan(th1) ** 2 - f_of(th1)
     d0 = (b1 * a1 - be0) / be1
     d1 = be2 / be1
+    return dict(th0=th0, a1=a1, a2=a2, b1=b1, b2=b2, th1=th1, be0=be0, be1=be1, be2=be2, d0=d0, d1=d1)
+
+
+def analytic_printed(V0, deg, k, g):
+    V0, k, g = mpf(V0), mpf(k), mpf(g)
+    if k == 0:  # the formulas divide by k; their k -> 0 limit is the parabola (10)
+        return parabolic(V0, deg, g)
+    c = printed_constants(V0, deg, k)
+    th0, a1, a2, b1, b2, th1 = c["th0"], c["a1"], c["a2"], c["b1"], c["b2"], c["th1"]
+    be1, d0, d1 = c["be1"], c["d0"], c["d1"]
+    b3 = sqrt(mpc(-1 - 4 * b1 * b2))
+    b4 = sqrt(mpc(-1 + 4 * b1 * b2))
+    lam1 = sqrt(1 - tan(th0) / b1 * (1 + b2 * tan(th0)))
+    xa = 2 / (g * k * a1 * b3) * mp.atan(b3 / (2 * b1 * cot(th0) - 1))
+    H = -log(lam1) / (g * k * a2) - xa / (2 * b2)
+    ta = 1 / (g * sqrt(k * a2)) * acos((1 + 2 * b2 * tan(th0) + 4 * b1 * b2 * lam1) / (1 + 4 * b1 * b2))
+    x1 = xa + 2 / (g * k * a1 * b4) * mp.atan(b4 / (1 + 2 * b1 * cot(th1)))
+    y1 = H + (x1 - xa) / (2 * b2) - 1 / (2 * g * k * a2) * log(abs((b1 + tan(th1) + b2 * tan(th1) ** 2) / b1))
+    lam2 = xa / x1
+    lam3 = H / y1
+    L = x1 * (1 + (lam2 - 1) ** 2 / (lam3 - 1))
     d2 = sqrt(mpc(4 * d0 * d1 - 1))
     xas = x1 + 2 / (g * k * be1 * d2) * mp.atan(d2 / (1 + 2 * d1 * tan(th1)))
     T = 2 * sqrt(2 * H / g)
@@ -98,20 +108,8 @@ def parabolic(V0, deg, g):
 
 def b4sq_and_d2sq(V0, deg, k, g):
     """4 b1 b2 - 1 and 4 d0 d1 - 1 as printed (for locating the branch switches)."""
-    V0, k = mpf(V0), mpf(k)
-    th0 = mpf(deg) * pi / 180
-    a1 = 2 * cot(th0) * log(tan(th0 / 2 + pi / 4))
-    a2 = 1 / sin(th0) - a1 * cot(th0) / 2
-    b1 = (1 + k * V0**2 * sin(th0)) / (a1 * k * V0**2 * cos(th0) ** 2) + tan(th0) / 2
-    b2 = a2 / a1
-    th1 = th0 / 2 + pi / 4
-    t89 = mpf(89) * pi / 180
-    be2 = (f_of(t89) - f_of(th1)) / (tan(t89) - tan(th1)) ** 2 - 2 / (cos(th1) * (tan(t89) - tan(th1)))
-    be1 = 2 * (1 - be2 * sin(th1)) / cos(th1)
-    be0 = be1 * tan(th1) + be2 * tan(th1) ** 2 - f_of(th1)
-    d0 = (b1 * a1 - be0) / be1
-    d1 = be2 / be1
-    return 4 * b1 * b2 - 1, 4 * d0 * d1 - 1
+    c = printed_constants(V0, deg, k)
+    return 4 * c["b1"] * c["b2"] - 1, 4 * c["d0"] * c["d1"] - 1
 
 
 # ---------------------------------------------------------------- exact, by quadrature

@@ -1,6 +1,9 @@
 // Test helper: reads the committed high-precision reference tables (scripts/gen_reference.py).
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -45,6 +48,32 @@ inline std::vector<RefCase> read_reference(const std::string& file) {
 
 inline std::array<std::optional<double>, 7> values(const Characteristics& c) {
     return {c.range, c.apex_x, c.max_height, c.flight_time, c.ascent_time, c.impact_angle, c.asymptote_x};
+}
+
+/// Compares solver(launch) with every case of a reference table, output by output, with
+/// tolerance tol(i) for output i (relative; absolute against V0^2/g where the reference
+/// is exactly 0). Returns the worst error of each output; counts the comparisons in *n.
+template <class Solver, class Tol>
+std::array<double, 7> compare_with_reference(const std::string& file, Solver solver, Tol tol, int* n = nullptr) {
+    std::array<double, 7> worst{};
+    int checked = 0;
+    for (const auto& c : read_reference(file)) {
+        auto got = values(solver(c.launch));
+        for (int i = 0; i < 7; ++i) {
+            SCOPED_TRACE(c.category + " " + names[i] + " v0=" + std::to_string(c.launch.v0) + " angle=" +
+                         std::to_string(c.launch.angle_deg) + " k=" + std::to_string(c.launch.k));
+            EXPECT_EQ(got[i].has_value(), c.value[i].has_value());
+            if (!got[i] || !c.value[i]) continue;
+            double ref = *c.value[i], v = *got[i];
+            EXPECT_TRUE(std::isfinite(v));
+            double err = ref == 0 ? std::fabs(v) / (c.launch.v0 * c.launch.v0 / c.launch.g) : std::fabs(v / ref - 1);
+            EXPECT_LE(err, tol(i)) << "got " << v << " reference " << ref;
+            worst[i] = std::max(worst[i], err);
+            ++checked;
+        }
+    }
+    if (n) *n = checked;
+    return worst;
 }
 
 }  // namespace midair::test

@@ -22,25 +22,9 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr double tol = 256 * eps;
 
 TEST(AnalyticReference, EveryCaseEveryOutput) {
-    auto cases = test::read_reference("analytic_reference.csv");
-    ASSERT_GT(cases.size(), 200u);
-    double worst[7] = {};
+    ASSERT_GT(test::read_reference("analytic_reference.csv").size(), 200u);
     int checked = 0;
-    for (const auto& c : cases) {
-        auto got = test::values(solve_analytic(c.launch));
-        for (int i = 0; i < 7; ++i) {
-            SCOPED_TRACE(c.category + " " + test::names[i] + " v0=" + std::to_string(c.launch.v0) +
-                         " angle=" + std::to_string(c.launch.angle_deg) + " k=" + std::to_string(c.launch.k));
-            ASSERT_EQ(got[i].has_value(), c.value[i].has_value());
-            if (!got[i]) continue;
-            double ref = *c.value[i], v = *got[i];
-            ASSERT_TRUE(std::isfinite(v));
-            double err = ref == 0 ? std::fabs(v) / (c.launch.v0 * c.launch.v0 / c.launch.g) : std::fabs(v / ref - 1);
-            EXPECT_LE(err, tol) << "got " << v << " reference " << ref;
-            worst[i] = std::max(worst[i], err);
-            ++checked;
-        }
-    }
+    auto worst = test::compare_with_reference("analytic_reference.csv", solve_analytic, [](int) { return tol; }, &checked);
     for (int i = 0; i < 7; ++i) std::printf("analytic vs 80-digit formulas: worst %-12s %.2f eps\n", test::names[i], worst[i] / eps);
     EXPECT_GT(checked, 1500);
 }

@@ -21,22 +21,8 @@ constexpr double tol_main = 1e-11;
 constexpr double tol_asymptote = 1e-9;
 
 TEST(ExactReference, EveryCaseEveryOutput) {
-    auto cases = test::read_reference("exact_reference.csv");
-    ASSERT_GT(cases.size(), 100u);
-    double worst[7] = {};
-    for (const auto& c : cases) {
-        auto got = test::values(solve_exact(c.launch));
-        for (int i = 0; i < 7; ++i) {
-            SCOPED_TRACE(c.category + " " + test::names[i] + " v0=" + std::to_string(c.launch.v0) +
-                         " angle=" + std::to_string(c.launch.angle_deg) + " k=" + std::to_string(c.launch.k));
-            ASSERT_EQ(got[i].has_value(), c.value[i].has_value());
-            if (!got[i]) continue;
-            double ref = *c.value[i], v = *got[i];
-            double err = ref == 0 ? std::fabs(v) / (c.launch.v0 * c.launch.v0 / c.launch.g) : std::fabs(v / ref - 1);
-            EXPECT_LE(err, i == 6 ? tol_asymptote : tol_main) << "got " << v << " reference " << ref;
-            worst[i] = std::max(worst[i], err);
-        }
-    }
+    ASSERT_GT(test::read_reference("exact_reference.csv").size(), 100u);
+    auto worst = test::compare_with_reference("exact_reference.csv", solve_exact, [](int i) { return i == 6 ? tol_asymptote : tol_main; });
     for (int i = 0; i < 7; ++i) std::printf("exact vs 30-digit solution: worst %-12s %.3g (%.1f eps)\n", test::names[i], worst[i], worst[i] / eps);
 }
 
