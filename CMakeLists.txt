@@ -31,7 +31,7 @@ endif()
 configure_file(include/midair/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/midair/version.hpp @ONLY)
 
 add_library(midair
-  src/analytic.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
+  src/analytic.cpp src/batch.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
   src/model.cpp src/optimize.cpp src/parabolic.cpp src/rk4.cpp src/sweep.cpp)
 add_library(midair::midair ALIAS midair)
 target_include_directories(midair PUBLIC

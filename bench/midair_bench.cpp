@@ -69,15 +69,62 @@ Plain plain_formulas(const midair::Launch& l) {
     return {L, xa, H, T, ta, thd, xas};
 }
 
-void BM_baseline_plain_formulas(benchmark::State& s) { run(s, plain_formulas); }
+void BM_baseline_plain_analytic_scalar(benchmark::State& s) { run(s, plain_formulas); }
 void BM_analytic_scalar(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_analytic(l); }); }
-void BM_exact(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_exact(l); }); }
-void BM_rk4_step_1ms(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_rk4(l, 1e-3); }); }
+void BM_exact_scalar(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_exact(l); }); }
+// 1 ms: the step at which rk4's L is within 1e-8 of the exact L on these launches
+// (test Rk4.ConvergesAtFourthOrder; docs/performance.md)
+void BM_rk4_scalar_step_1ms(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_rk4(l, 1e-3); }); }
+
+void BM_analytic_batch(benchmark::State& state) {
+    const std::size_t n = 4096;
+    auto ls = launches();
+    std::vector<double> v0(n), a(n), k(n), o[7];
+    for (std::size_t i = 0; i < n; ++i) v0[i] = ls[i % ls.size()].v0, a[i] = ls[i % ls.size()].angle_deg, k[i] = ls[i % ls.size()].k;
+    for (auto& x : o) x.resize(n);
+    std::vector<midair::LaneStatus> st(n);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(midair::solve_batch({v0, a, k, 9.81}, {o[0], o[1], o[2], o[3], o[4], o[5], o[6], st},
+                                                     midair::Model::analytic, unsigned(state.range(0))));
+    state.SetItemsProcessed(state.iterations() * n);
+}
+
+template <midair::Model M>
+void BM_optimal(benchmark::State& state) {
+    auto ls = launches();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(midair::optimal_angle(ls[i], M));
+        i = (i + 9) % ls.size();  // one launch per ball in turn
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+void BM_sweep_analytic_1000x1000(benchmark::State& state) {
+    midair::SweepSpec s;
+    s.v0 = {50, 50, 1, false};
+    s.angle = {1, 89, 1000, false};
+    s.k = {1e-4, 1e-2, 1000, true};
+    for (auto _ : state) {
+        double sum = 0;
+        midair::sweep(s, unsigned(state.range(0)), [&](std::span<const midair::SweepPoint> b) {
+            for (const auto& p : b) sum += p.result.range;
+            return true;
+        });
+        benchmark::DoNotOptimize(sum);
+    }
+    state.SetItemsProcessed(state.iterations() * 1000000);
+}
 
 }  // namespace
 
-BENCHMARK(BM_baseline_plain_formulas);
+BENCHMARK(BM_baseline_plain_analytic_scalar);
 BENCHMARK(BM_analytic_scalar);
-BENCHMARK(BM_exact)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_rk4_step_1ms)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_analytic_batch)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK(BM_exact_scalar)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_rk4_scalar_step_1ms)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_optimal<midair::Model::analytic>)->Name("BM_optimal_analytic")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_optimal<midair::Model::exact>)->Name("BM_optimal_exact")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_optimal<midair::Model::rk4>)->Name("BM_optimal_rk4")->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_sweep_analytic_1000x1000)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_MAIN();

@@ -13,3 +13,4 @@
 #include "midair/version.hpp"
 #include "midair/optimize.hpp"
 #include "midair/sweep.hpp"
+#include "midair/batch.hpp"
