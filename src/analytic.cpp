@@ -19,7 +19,8 @@
 //   H - y1   = V0^2 (1 + s0)^2 / (g P1) G[-rho1, -rho2]  (rho: roots, maybe complex).
 // Asymptote (7): with beta2 = f[u1, u1, tan 89deg] = 1 + gdd (second divided difference
 // of f, and of g(v) = f(v) - v^2), and q = alpha1 b1 - beta0,
-//   x_as - x1 = (c1 / (g k)) F(c1^2 (4 q beta2 - beta1^2) / 4),  c1 = cos theta1.
+//   x_as - x1 = (c1 / (g k)) F(m),  m = c1^2 (4 q beta2 - beta1^2) / 4 = c1^2 beta2 (P1/c + f1) - 1,
+// c1 = cos theta1; beta0 and beta1 drop out.
 // Every quantity above is finite at k = 0 (the parabola) and at theta0 = 90 deg.
 #include "midair/analytic.hpp"
 
@@ -41,6 +42,15 @@ constexpr double rad2deg = 180 / std::numbers::pi;
 double log1p_ratio(double x) {
     if (std::fabs(x) < 1e-4) return 1 - x / 2 + x * x / 3 - x * x * x / 4;  // next term x^4/5 < 2e-17
     return std::log1p(x) / x;
+}
+
+/// F(m) of series.hpp given 1 + m > 0 computed without cancellation: near m = -1 the
+/// atanh form loses nothing to 1 + m, atanh(w) = log1p(w) - log(1 + m)/2 with w^2 = -m.
+double atan_ratio_1pm(double onepm) {
+    const double m = onepm - 1;  // exact for onepm in [1/2, 2] (Sterbenz)
+    if (m >= -0.5) return atan_ratio(m);
+    const double w = std::sqrt(-m);
+    return (std::log1p(w) - 0.5 * std::log(onepm)) / w;
 }
 
 /// W = alpha2 s0^2 = s0 - c0^2 atanh(s0) (= c0^2 (s0/c0^2 - atanh s0)).
@@ -143,8 +153,11 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
 
     // ---- descending branch: point A1 (x1, y1) and L of (6)
     const double K1 = 2 * p * Ah * (1 + s0);
-    const double M1 = (4 * p * P1 * alpha2 * (1 + s0) * (1 + s0) - K1 * K1) / ((K1 + 2 * P1) * (K1 + 2 * P1));
-    const double xi_1 = V02g * (1 + s0) * atan_ratio(M1) / (P1 + K1 / 2);  // (x1 - x_a)/c0
+    // M1 = b4^2 z1^2 = (4 p P1 alpha2 (1 + s0)^2 - K1^2) / (K1 + 2 P1)^2 tends to -1 for tiny
+    // angles under heavy drag, where atanh is ill-conditioned; 1 + M1 is a sum of positive
+    // terms: 4 P1 (K1 + P1 + p alpha2 (1 + s0)^2) / (K1 + 2 P1)^2
+    const double onep_M1 = 4 * P1 * (K1 + P1 + p * alpha2 * (1 + s0) * (1 + s0)) / ((K1 + 2 * P1) * (K1 + 2 * P1));
+    const double xi_1 = V02g * (1 + s0) * atan_ratio_1pm(onep_M1) / (P1 + K1 / 2);  // (x1 - x_a)/c0
     const double E1d = K1 / P1, E2d = p * alpha2 * (1 + s0) * (1 + s0) / P1;
     double R;  // integral_0^1 t dt / (1 + E1d t + E2d t^2)
     const double r = detail::root_radius(-E1d, E2d);
@@ -187,19 +200,23 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     } else if (c0 == 0) {
         res.asymptote_x = 0.0;
     } else {
-        const detail::SinCos t1 = detail::sincos_deg(45 + launch.angle_deg / 2);
-        const double s1 = t1.s, c1 = t1.c;
+        // theta1 = 45 + theta0/2 deg; its complement (90 - theta0)/2 is exact in doubles
+        // (Sterbenz for theta0 >= 45), while 45 + theta0/2 would round to ulp(90) and
+        // cost c1 = cos(theta1) up to 1e-8 of its value within 1e-6 deg of vertical
+        const double half_comp = (90 - launch.angle_deg) / 2 * (std::numbers::pi / 180);
+        const double s1 = std::cos(half_comp), c1 = std::sin(half_comp);
         const double u1 = (1 + s0) / c0;
         const Tan89& T89 = tan89();
         // tan 89 - u1 = sin(89 deg - theta1) / (cos 89 deg cos theta1), no cancellation
         const double Delta = std::sin((44 - launch.angle_deg / 2) * (std::numbers::pi / 180)) / (T89.cos89 * c1);
         const double gd = gdd(u1, T89.v89, Delta);
-        const double c1beta1 = 2 * (c1 * c1 / (1 + s1) - s1 * gd);
         const double beta2 = 1 + gd;
-        const double c1sq_beta0 = c1 * c1 * (s1 / (1 + s1) - std::asinh(u1)) - s1 * s1 * gd;
-        const double c1sq_q = P1 / (4 * p * s1 * s1) - c1sq_beta0;
-        const double m = c1sq_q * beta2 - c1beta1 * c1beta1 / 4;
-        res.asymptote_x = c0 * xi1 + V02g * c1 * atan_ratio(m) / p;
+        // With beta1 + 2 beta2 u1 = 2/c1 (beta's definition) the argument of F is
+        //   m = c1^2 (4 q beta2 - beta1^2)/4 = c1^2 beta2 (P1/c + f1) - 1,
+        // so 1 + m = beta2 (P1 / (4 p s1^2) + s1 + c1^2 asinh(u1)), a sum of positive terms
+        // (c1^2 / c = 1 / (4 p s1^2) because c1 / c0 = 1 / (2 s1)).
+        const double onep_m = beta2 * (P1 / (4 * p * s1 * s1) + s1 + c1 * c1 * std::asinh(u1));
+        res.asymptote_x = c0 * xi1 + V02g * c1 * atan_ratio_1pm(onep_m) / p;
     }
 }
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -65,8 +67,18 @@ std::string render(const Figure& fig, const std::string& dir, const std::vector<
         for (const auto& panel : fig.panels)
             for (const auto& s : panel.series) {
                 d << "# index " << index++ << ": " << s.title << "\n";
+                // 10 significant digits; values below 1e-9 of their column's largest are
+                // rounding noise (y at the impact, ~1e-15 of H) and are written as 0, so
+                // that regenerated data files compare equal across builds
+                std::vector<double> scale;
+                for (const auto& r : s.rows)
+                    for (std::size_t i = 0; i < r.size(); ++i) {
+                        if (scale.size() <= i) scale.resize(i + 1, 0.0);
+                        scale[i] = std::max(scale[i], std::fabs(r[i]));
+                    }
                 for (const auto& r : s.rows) {  // an empty row is a blank line (splot scan lines)
-                    for (std::size_t i = 0; i < r.size(); ++i) d << (i ? " " : "") << fmt::format("{:.10g}", r[i]);
+                    for (std::size_t i = 0; i < r.size(); ++i)
+                        d << (i ? " " : "") << fmt::format("{:.10g}", std::fabs(r[i]) < 1e-9 * scale[i] ? 0.0 : r[i]);
                     d << "\n";
                 }
                 d << "\n\n";
