@@ -49,6 +49,13 @@ double parse_number(const std::string& option, const std::string& text, const st
     return v;
 }
 
+/// --range: a finite number > 0 (m).
+double parse_range(const std::string& text) {
+    double r = parse_number("--range", text, "a finite number > 0 (m)");
+    if (!(r > 0 && std::isfinite(r))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", text)};
+    return r;
+}
+
 // ------------------------------------------------------------------ launch options
 struct LaunchArgs {
     std::string v0, angle, k, vterm, ball, mass, diameter, cd, rho, g = "9.81";
@@ -925,8 +932,7 @@ int main(int argc, char** argv) {
             if (ra && !plot_angles.empty()) throw UsageError{fmt::format("--angle = {}: range-angle sweeps the angle itself; give none", plot_angles)};
             std::optional<double> hline;
             if (!plot_range.empty()) {
-                double r = parse_number("--range", plot_range, "a finite number > 0 (m)");
-                if (!(r > 0 && std::isfinite(r))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", plot_range)};
+                double r = parse_range(plot_range);
                 if (!ra) throw UsageError{"--range: only for range-angle"};
                 hline = r;
             }
@@ -975,14 +981,12 @@ int main(int argc, char** argv) {
         } else if (angles->parsed()) {
             sub_name = "midair angles";
             format_choice("--format", format_ang, {"text", "json"});
-            double range = parse_number("--range", range_text, "a finite number > 0 (m)");
-            if (!(range > 0 && std::isfinite(range))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", range_text)};
+            double range = parse_range(range_text);
             out = run_angles(parse_launch(la, true), range, format_ang);
         } else if (inverse->parsed()) {
             sub_name = "midair inverse";
             format_choice("--format", format_inv, {"text", "json"});
-            double range = parse_number("--range", range_text, "a finite number > 0 (m)");
-            if (!(range > 0 && std::isfinite(range))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", range_text)};
+            double range = parse_range(range_text);
             out = run_inverse(parse_launch(la, true, false), la, range, format_inv);
         } else if (sweepc->parsed()) {
             sub_name = "midair sweep";
@@ -1010,8 +1014,7 @@ int main(int argc, char** argv) {
         } else if (contour->parsed()) {
             sub_name = "midair contour";
             format_choice("--format", format_cont, {"csv", "json"});
-            double range = parse_number("--range", range_text, "a finite number > 0 (m)");
-            if (!(range > 0 && std::isfinite(range))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", range_text)};
+            double range = parse_range(range_text);
             std::string spec = contour_angles;
             if (std::count(spec.begin(), spec.end(), ':') == 1) spec += ":50";
             auto ax = parse_axis("--angle", spec, "a number in (0, 90] (degrees)");
