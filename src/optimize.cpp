@@ -120,23 +120,17 @@ std::optional<double> drag_for_range(double range, const Launch& launch, Model m
     // k is solved in log space: ranges span decades of k
     double kmax = max_drag_parameter / (launch.v0 * launch.v0);
     if (m == Model::rk4) kmax = std::min(kmax, rk4_max_rate_step / (launch.g * launch.v0 * o.rk4_step) * (1 - 1e-12));
-    double fmax = f(kmax);
-    if (fmax > 0) return std::nullopt;
-    double khi = 1e-300 + kmax, klo = kmax;
-    double flo = fmax;
-    // walk down by decades to the first k with L > range
-    while (true) {
-        khi = klo;
-        double fh = flo;
-        klo = khi / 10;
-        flo = f(klo);
-        if (flo >= 0 || klo < 1e-30) {
-            if (flo < 0) return std::nullopt;
-            if (flo == 0) return klo;
-            auto g = [&](double lk) { return f(std::exp(lk)); };
-            return std::exp(root(g, std::log(klo), std::log(khi), flo, fh));
-        }
-    }
+    double fhi = f(kmax);
+    if (fhi > 0) return std::nullopt;  // even the heaviest drag of the domain falls short
+    if (fhi == 0) return kmax;
+    // walk down by decades to a k with L >= range (L(0) > range, so one exists), then
+    // solve in log k: ranges span decades of k
+    double khi = kmax, klo = kmax / 10, flo = f(klo);
+    while (flo < 0 && klo > 1e-300) khi = klo, fhi = flo, klo /= 10, flo = f(klo);
+    if (flo == 0) return klo;
+    if (flo < 0) return std::nullopt;
+    auto g = [&](double lk) { return f(std::exp(lk)); };
+    return std::exp(root(g, std::log(klo), std::log(khi), flo, fhi));
 }
 
 }  // namespace midair
