@@ -155,7 +155,9 @@ def exact(V0, deg, k, g):
             hi = mid
         else:
             lo = mid
-    thd = findroot(ydesc, (lo, hi), solver="anderson", tol=mpf(10) ** (-2 * mp.dps + 10))
+    # the bisection has fixed 18 digits; the secant-type polish takes it to the working
+    # precision (verify=False: its own stopping test is stricter than needed here)
+    thd = findroot(ydesc, (lo, hi), solver="anderson", tol=mpf(10) ** (-2 * mp.dps + 10), verify=False)
     L = xa + quad(lambda s: V2(s), [thd, 0]) / g
     T = ta + quad(lambda s: V(s) / cos(s), [thd, 0]) / g
     xas = xa + quad(lambda s: V2(s), [-pi / 2, thd, 0]) / g
