@@ -74,11 +74,12 @@ double G(double a) { return log1p_ratio(-a); }
 /// gfun(v) = f(v) - v^2 = v / (sqrt(1 + v^2) + v) + asinh(v), f of (2) with v = tan theta.
 double gfun(double v) { return v / (std::sqrt(1 + v * v) + v) + std::asinh(v); }
 
-/// Second divided difference g[u, u, v] of gfun, Delta = v - u given separately (exact).
+/// Second divided difference g[u, u, v] of gfun, Delta = v - u given separately (exact),
+/// gv = gfun(v) precomputed.
 /// For |Delta| < 1/2 (only near theta0 = 88 deg, u ~ 57) by Taylor's series about u, where
 /// the n-th term is below 720 Delta^5 / (5040 S^7) < 1e-17 by the seventh derivative;
 /// otherwise directly, losing about eps u / |Delta| < 1e-13 relative.
-double gdd(double u, double v, double Delta) {
+double gdd(double u, double gv, double Delta) {
     double S = std::sqrt(1 + u * u);
     if (std::fabs(Delta) < 0.5) {
         double S2 = S * S, d = Delta;
@@ -91,18 +92,19 @@ double gdd(double u, double v, double Delta) {
         return g2 / 2 + d * (f3 / 6 + d * (f4 / 24 + d * (f5 / 120 + d * (f6 / 720 + d * f7 / 5040))));
     }
     double g1 = 2 / (S + u);  // g'(u)
-    double gdiv = (gfun(v) - gfun(u)) / Delta;
+    double gdiv = (gv - gfun(u)) / Delta;
     return (gdiv - g1) / Delta;
 }
 
 struct Tan89 {
-    double v89;       // tan 89 deg
-    double cos89;     // cos 89 deg
+    double v89;    // tan 89 deg
+    double cos89;  // cos 89 deg
+    double g89;    // gfun(tan 89 deg)
 };
 const Tan89& tan89() {
     static const Tan89 t = [] {
         detail::SinCos sc = detail::sincos_deg(89);
-        return Tan89{sc.s / sc.c, sc.c};
+        return Tan89{sc.s / sc.c, sc.c, gfun(sc.s / sc.c)};
     }();
     return t;
 }
@@ -118,7 +120,7 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     const double p = launch.k * V0 * V0;
 
     const double A = c0 == 0 ? 0 : c0 * c0 * (s0 < 0.5 ? std::atanh(s0) : std::log1p(s0) - std::log(c0));
-    const double Ah = s0 < 0.5 ? c0 * c0 * atan_ratio(-s0 * s0) : A / s0;
+    const double Ah = A / s0;  // atanh and log1p are accurate to an ulp or two, so is A/s0
     const double W = alpha2_s0sq(s0, c0, A);
     const double alpha2 = W / (s0 * s0);
     const double Wh = W / s0;
@@ -209,7 +211,7 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
         const Tan89& T89 = tan89();
         // tan 89 - u1 = sin(89 deg - theta1) / (cos 89 deg cos theta1), no cancellation
         const double Delta = std::sin((44 - launch.angle_deg / 2) * (std::numbers::pi / 180)) / (T89.cos89 * c1);
-        const double gd = gdd(u1, T89.v89, Delta);
+        const double gd = gdd(u1, T89.g89, Delta);
         const double beta2 = 1 + gd;
         // With beta1 + 2 beta2 u1 = 2/c1 (beta's definition) the argument of F is
         //   m = c1^2 (4 q beta2 - beta1^2)/4 = c1^2 beta2 (P1/c + f1) - 1,
