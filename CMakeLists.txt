@@ -29,15 +29,20 @@ if(MIDAIR_SANITIZE)
 endif()
 
 configure_file(include/midair/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/midair/version.hpp @ONLY)
+# the ball presets: data/balls.csv compiled in (re-configured when it changes)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/balls.csv MIDAIR_BALLS_CSV)
+configure_file(src/balls_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/src/balls_data.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/balls.csv)
 
 add_library(midair
-  src/analytic.cpp src/batch.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
+  src/analytic.cpp src/balls.cpp src/batch.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
   src/model.cpp src/optimize.cpp src/parabolic.cpp src/rk4.cpp src/sweep.cpp)
 add_library(midair::midair ALIAS midair)
 target_include_directories(midair PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(midair PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)
 target_compile_features(midair PUBLIC cxx_std_20)
 target_link_libraries(midair PUBLIC Threads::Threads PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:midair_warnings>)
 set_target_properties(midair PROPERTIES POSITION_INDEPENDENT_CODE ON)

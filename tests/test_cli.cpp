@@ -90,7 +90,7 @@ TEST(Cli, NanInfinityAndUnparsable) {
 }
 
 TEST(Cli, DragSpecificationErrors) {
-    expect_usage_error("solve " + ok + "--ball cricket", "--ball", "baseball, tennis, shuttlecock");
+    expect_usage_error("solve " + ok + "--ball quaffle", "--ball", "baseball, tennis, shuttlecock, baseball-mlb");
     expect_usage_error("solve " + ok + "--k 0.001 --ball tennis", "--k", "--ball");
     expect_usage_error("solve " + ok + "--vterm 30 --mass 0.1 --diameter 0.07 --cd 0.5", "--vterm", "not two");
     expect_usage_error("solve " + ok + "--mass 0.1 --cd 0.5", "--diameter", "missing");
@@ -162,6 +162,21 @@ TEST(Cli, PaperReproducesTable1) {
     EXPECT_EQ(pj["paper_numeric_off_count"], 6);
     RunResult m = run("paper --format markdown");
     EXPECT_NE(m.out.find("| quantity |"), std::string::npos);
+}
+
+TEST(Cli, Balls) {
+    RunResult b = run("balls --format json");
+    ASSERT_EQ(b.status, 0) << b.err;
+    auto j = nlohmann::json::parse(b.out);
+    EXPECT_GE(j["balls"].size(), 18u);  // the paper's 3 and at least 15 physical presets
+    for (const auto& x : j["balls"]) EXPECT_FALSE(x["source"].get<std::string>().empty());
+    RunResult s1 = run("solve --v0 30 --angle 40 --ball soccer --format json");
+    RunResult s2 = run("solve --v0 30 --angle 40 --ball soccer --rho 1.0 --format json");
+    ASSERT_EQ(s2.status, 0) << s2.err;
+    double k1 = nlohmann::json::parse(s1.out)["input"]["k"], k2 = nlohmann::json::parse(s2.out)["input"]["k"];
+    EXPECT_NEAR(k2 / k1, 1.0 / 1.225, 1e-15);
+    expect_usage_error("solve --v0 30 --angle 40 --ball tennis --rho 1.0", "--rho", "fixed k");
+    expect_usage_error("balls --rho -1", "--rho", "> 0");
 }
 
 TEST(Cli, OptimalAnglesInverse) {

@@ -42,7 +42,7 @@ TEST(Validation, DragSpecifications) {
     EXPECT_DOUBLE_EQ(k_from_physical(0.057, 0.067, 0.55, 1.225, 9.81), 1.225 * 0.55 * S / (2 * 0.057 * 9.81));
     ASSERT_TRUE(find_ball("tennis"));
     EXPECT_EQ(find_ball("tennis")->k, 0.002);
-    EXPECT_FALSE(find_ball("cricket"));
+    EXPECT_FALSE(find_ball("cricket"));  // a physical preset (balls.hpp), not one of the paper's
 }
 
 TEST(Validation, Rk4Step) {

@@ -73,7 +73,7 @@ void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need
     }
     app->add_option("--k", a.k, "drag constant k = 1/V_term^2, s^2/m^2 (k >= 0)");
     app->add_option("--vterm", a.vterm, "terminal speed V_term, m/s (> 0): k = 1/V_term^2");
-    app->add_option("--ball", a.ball, "ball preset: baseball (k = 0.000625), tennis (0.002), shuttlecock (0.022)");
+    app->add_option("--ball", a.ball, "ball preset: the paper's baseball (k = 0.000625), tennis (0.002), shuttlecock (0.022), or a physical preset of 'midair balls' (k at --rho)");
     app->add_option("--mass", a.mass, "mass m, kg (> 0), with --diameter and --cd");
     app->add_option("--diameter", a.diameter, "diameter d, m (> 0)");
     app->add_option("--cd", a.cd, "drag coefficient c_d (> 0)");
@@ -115,8 +115,8 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
         throw UsageError{fmt::format("{} and {}: give one drag specification, not two", given[0], given[1])};
     if (given.empty() && drag_required)
         throw UsageError{"missing drag: give one of --k K, --vterm VT, --ball NAME, or --mass M --diameter D --cd CD"};
-    if (!a.rho.empty() && !physical)
-        throw UsageError{fmt::format("--rho = {}: only used with --mass, --diameter and --cd", a.rho)};
+    if (!a.rho.empty() && !physical && a.ball.empty())
+        throw UsageError{fmt::format("--rho = {}: only used with --mass, --diameter and --cd, or a physical --ball preset", a.rho)};
     try {
         if (given.empty()) {
             p.drag_option = "--k";
@@ -128,11 +128,20 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
             p.drag_option = "--vterm";
             p.drag_note = fmt::format("from V_term = {} m/s", a.vterm);
         } else if (!a.ball.empty()) {
-            auto b = midair::find_ball(a.ball);
-            if (!b) throw UsageError{fmt::format("--ball = '{}': unknown ball; must be one of baseball, tennis, shuttlecock", a.ball)};
-            p.launch.k = b->k;
             p.drag_option = "--ball";
-            p.drag_note = fmt::format("{} preset", b->name);
+            if (auto b = midair::find_ball(a.ball)) {
+                if (!a.rho.empty())
+                    throw UsageError{fmt::format("--rho = {}: the paper's presets have a fixed k; use a physical preset (midair balls)", a.rho)};
+                p.launch.k = b->k;
+                p.drag_note = fmt::format("{} preset", b->name);
+            } else if (auto sb = midair::find_sports_ball(a.ball)) {
+                double rho = a.rho.empty() ? midair::standard_air_density : parse_number("--rho", a.rho, "a finite number > 0 (kg/m^3)");
+                if (!(p.launch.g > 0 && std::isfinite(p.launch.g))) midair::validate(p.launch);  // names --g
+                p.launch.k = sb->k(rho, p.launch.g);
+                p.drag_note = fmt::format("{}: m = {} kg, d = {} m, c_d = {}, rho = {} kg/m^3", sb->name, sb->mass, sb->diameter, sb->cd, rho);
+            } else {
+                throw UsageError{fmt::format("--ball = '{}': unknown ball; must be one of {} (midair balls lists them)", a.ball, midair::ball_names())};
+            }
         } else {
             for (auto [name, val] : {std::pair{"--mass", &a.mass}, {"--diameter", &a.diameter}, {"--cd", &a.cd}})
                 if (val->empty()) throw UsageError{fmt::format("{} is missing: --mass, --diameter and --cd go together", name)};
@@ -864,6 +873,13 @@ int main(int argc, char** argv) {
                   "  midair plot height-time --v0 70 --angle 45 --ball tennis -o yt.pdf\n"
                   "  midair plot range-angle --v0 70 --ball tennis --range 60 -o L.svg\n");
 
+    std::string balls_rho, balls_g = "9.81", format_balls = "text";
+    auto* ballsc = app.add_subcommand("balls", "list the ball presets with k and V_term (data/balls.csv, sources cited)");
+    ballsc->add_option("--rho", balls_rho, "air density for k, kg/m^3 (default 1.225)");
+    ballsc->add_option("--g", balls_g, "gravity, m/s^2 (default 9.81)");
+    ballsc->add_option("--format", format_balls, "text (default) | json | csv");
+    ballsc->footer("Examples:\n  midair balls\n  midair balls --rho 1.0 --format csv\n  midair solve --v0 30 --angle 40 --ball soccer\n");
+
     auto* paper = app.add_subcommand("paper", "reproduce the paper's Table 1 and its single-number checks");
     paper->add_option("--format", format_paper, "text (default) | markdown | json");
     std::string figures_dir;
@@ -876,7 +892,7 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
-        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, optimal, angles, inverse, sweep, contour, nomogram, plot, paper (see 'midair --help')\n", argv[1]);
+        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, optimal, angles, inverse, sweep, contour, nomogram, plot, balls, paper (see 'midair --help')\n", argv[1]);
         return 2;
     }
     try {
@@ -904,7 +920,32 @@ int main(int argc, char** argv) {
             if (!m) throw UsageError{fmt::format("--model = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", name)};
             return *m;
         };
-        if (plotc->parsed()) {
+        if (ballsc->parsed()) {
+            sub_name = "midair balls";
+            format_choice("--format", format_balls, {"text", "json", "csv"});
+            double rho = balls_rho.empty() ? midair::standard_air_density : parse_number("--rho", balls_rho, "a finite number > 0 (kg/m^3)");
+            double g = parse_number("--g", balls_g, "a finite number in (0, 1e4] (m/s^2)");
+            if (!(rho > 0 && std::isfinite(rho))) throw UsageError{fmt::format("--rho = {}: must be a finite number > 0 (kg/m^3)", balls_rho)};
+            if (!(g > 0 && g <= 1e4)) throw UsageError{fmt::format("--g = {}: must be a finite number in (0, 1e4] (m/s^2)", balls_g)};
+            json arr = json::array();
+            std::string txt = fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12}{:>9}  {}\n", "name", "mass kg", "diam m", "c_d", "k s^2/m^2", "V_term", "source");
+            std::string csv = "name,mass,diameter,cd,k,vterm,source,note\n";
+            for (const auto& b : midair::ball_presets()) {
+                arr.push_back({{"name", b.name}, {"k", b.k}, {"vterm", 1 / std::sqrt(b.k)}, {"source", b.note}, {"paper_preset", true}});
+                txt += fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12.6g}{:>9.2f}  {}\n", b.name, "-", "-", "-", b.k, 1 / std::sqrt(b.k), b.note);
+                csv += fmt::format("{},,,,{},{},{},paper preset\n", b.name, b.k, 1 / std::sqrt(b.k), b.note);
+            }
+            for (const auto& b : midair::balls()) {
+                double k = b.k(rho, g);
+                arr.push_back({{"name", b.name}, {"mass", b.mass}, {"diameter", b.diameter}, {"cd", b.cd}, {"k", k},
+                               {"vterm", 1 / std::sqrt(k)}, {"source", b.source}, {"note", b.note}, {"paper_preset", false}});
+                txt += fmt::format("{:<18}{:>9.4g}{:>10.4g}{:>7.2f}{:>12.6g}{:>9.2f}  {}\n", b.name, b.mass, b.diameter, b.cd, k, 1 / std::sqrt(k), b.source);
+                csv += fmt::format("{},{},{},{},{},{},{},{}\n", b.name, b.mass, b.diameter, b.cd, k, 1 / std::sqrt(k), b.source, b.note);
+            }
+            if (format_balls == "json") out = json{{"rho", rho}, {"g", g}, {"balls", arr}}.dump(2) + "\n";
+            else if (format_balls == "csv") out = csv;
+            else out = txt + fmt::format("\nk at rho = {} kg/m^3, g = {} m/s^2; c_d constant (quadratic drag). References in data/balls.csv.\n", rho, g);
+        } else if (plotc->parsed()) {
             sub_name = "midair plot";
             format_choice("kind", plot_kind, {"trajectory", "height-time", "range-angle"});
             auto ext = std::filesystem::path(plot_out).extension().string();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "midair/analytic.hpp"
+#include "midair/balls.hpp"
 #include "midair/characteristics.hpp"
 #include "midair/drag.hpp"
 #include "midair/error.hpp"
