@@ -35,7 +35,7 @@ configure_file(src/balls_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/src/balls_data.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/balls.csv)
 
 add_library(midair
-  src/analytic.cpp src/balls.cpp src/batch.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
+  src/air.cpp src/analytic.cpp src/balls.cpp src/batch.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
   src/model.cpp src/optimize.cpp src/parabolic.cpp src/rk4.cpp src/sweep.cpp)
 add_library(midair::midair ALIAS midair)
 target_include_directories(midair PUBLIC

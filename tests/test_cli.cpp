@@ -179,6 +179,26 @@ TEST(Cli, Balls) {
     expect_usage_error("balls --rho -1", "--rho", "> 0");
 }
 
+TEST(Cli, Air) {
+    RunResult a = run("air --altitude 1200 --format json");
+    ASSERT_EQ(a.status, 0) << a.err;
+    auto j = nlohmann::json::parse(a.out);
+    EXPECT_NEAR(j["density"].get<double>(), 1.0895, 1.0895 * 2e-3);  // ISA table
+    EXPECT_TRUE(j.contains("kinematic_viscosity"));
+    RunResult w = run("air --temperature 30 --pressure 87520 --humidity 40 --format json");
+    EXPECT_NEAR(nlohmann::json::parse(w.out)["density"].get<double>(), 0.99836, 0.99836 * 2e-3);
+    // the air sets k of a physical ball: k scales with the density
+    RunResult s0 = run("solve --v0 40 --angle 30 --ball baseball-mlb --rho 1.0 --format json");
+    RunResult s1 = run("solve --v0 40 --angle 30 --ball baseball-mlb --altitude 1200 --format json");
+    double k0 = nlohmann::json::parse(s0.out)["input"]["k"], k1 = nlohmann::json::parse(s1.out)["input"]["k"];
+    EXPECT_NEAR(k1 / k0, j["density"].get<double>(), 1e-12);
+    expect_usage_error("air --altitude 20000", "--altitude", "[0, 11000]");
+    expect_usage_error("air --temperature 30", "--pressure", "missing");
+    expect_usage_error("air --temperature 30 --pressure 87520 --humidity 140", "--humidity", "[0, 100]");
+    expect_usage_error("solve --v0 40 --angle 30 --ball baseball --altitude 1600", "--altitude", "physical");
+    expect_usage_error("solve --v0 40 --angle 30 --ball soccer --altitude 100 --rho 1.1", "--rho", "one way");
+}
+
 TEST(Cli, OptimalAnglesInverse) {
     RunResult o = run("optimal --v0 55 --ball baseball --format json");
     ASSERT_EQ(o.status, 0) << o.err;

@@ -59,10 +59,37 @@ double parse_range(const std::string& text) {
 // ------------------------------------------------------------------ launch options
 struct LaunchArgs {
     std::string v0, angle, k, vterm, ball, mass, diameter, cd, rho, g = "9.81";
+    std::string altitude, temperature, pressure, humidity;  // air, instead of --rho
     std::string model = "analytic", step = "0.001";
 };
 
 enum class Need { both, v0_only, optional };
+
+void add_air_options(CLI::App* app, LaunchArgs& a) {
+    app->add_option("--altitude", a.altitude, "air of the standard atmosphere at this altitude, m (0..11000), instead of --rho");
+    app->add_option("--temperature", a.temperature, "air temperature, deg C (-50..60), with --pressure");
+    app->add_option("--pressure", a.pressure, "air pressure, Pa (10000..120000)");
+    app->add_option("--humidity", a.humidity, "relative humidity, % (0..100, default 0)");
+}
+
+/// The air of --altitude or --temperature/--pressure/--humidity, or nullopt if none given.
+std::optional<midair::Air> parse_air(const LaunchArgs& a) {
+    bool weather = !a.temperature.empty() || !a.pressure.empty() || !a.humidity.empty();
+    if (!a.altitude.empty() && weather)
+        throw UsageError{"--altitude and --temperature/--pressure/--humidity: give the air one way, not two"};
+    try {
+        if (!a.altitude.empty()) return midair::standard_atmosphere(parse_number("--altitude", a.altitude, "a number in [0, 11000] (m)"));
+        if (!weather) return std::nullopt;
+        if (a.temperature.empty() || a.pressure.empty())
+            throw UsageError{fmt::format("{} is missing: --temperature and --pressure go together", a.temperature.empty() ? "--temperature" : "--pressure")};
+        double rh = a.humidity.empty() ? 0 : parse_number("--humidity", a.humidity, "a number in [0, 100] (%)");
+        if (!(rh >= 0 && rh <= 100)) throw UsageError{fmt::format("--humidity = {}: must be a number in [0, 100] (%)", a.humidity)};
+        return midair::humid_air(parse_number("--temperature", a.temperature, "a number in [-50, 60] (deg C)"),
+                                 parse_number("--pressure", a.pressure, "a number in [10000, 120000] (Pa)"), rh / 100);
+    } catch (const midair::invalid_input& e) {
+        throw UsageError{fmt::format("--{} = {}: must be {}", e.parameter(), e.value(), e.valid_range())};
+    }
+}
 
 void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need = Need::both) {
     auto* v0 = app->add_option("--v0", a.v0, "launch speed V0, m/s (0 < V0 <= 1e6)");
@@ -78,6 +105,7 @@ void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need
     app->add_option("--diameter", a.diameter, "diameter d, m (> 0)");
     app->add_option("--cd", a.cd, "drag coefficient c_d (> 0)");
     app->add_option("--rho", a.rho, "air density rho, kg/m^3 (> 0, default 1.225): k = rho c_d (pi d^2/4) / (2 m g)");
+    add_air_options(app, a);
     app->add_option("--g", a.g, "gravity g, m/s^2 (0 < g <= 1e4, default 9.81)");
     if (with_model) {
         app->add_option("--model", a.model, "analytic (default) | exact | rk4 | parabolic");
@@ -117,6 +145,14 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
         throw UsageError{"missing drag: give one of --k K, --vterm VT, --ball NAME, or --mass M --diameter D --cd CD"};
     if (!a.rho.empty() && !physical && a.ball.empty())
         throw UsageError{fmt::format("--rho = {}: only used with --mass, --diameter and --cd, or a physical --ball preset", a.rho)};
+    const auto air = parse_air(a);
+    if (air && !a.rho.empty()) throw UsageError{fmt::format("--rho = {} and the air options: give the air density one way, not two", a.rho)};
+    if (air && !physical && (a.ball.empty() || midair::find_ball(a.ball)))
+        throw UsageError{"--altitude/--temperature/--pressure: only used with --mass, --diameter and --cd, or a physical --ball preset"};
+    auto rho_of = [&]() {
+        if (air) return air->density;
+        return a.rho.empty() ? midair::standard_air_density : parse_number("--rho", a.rho, "a finite number > 0 (kg/m^3)");
+    };
     try {
         if (given.empty()) {
             p.drag_option = "--k";
@@ -135,24 +171,24 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
                 p.launch.k = b->k;
                 p.drag_note = fmt::format("{} preset", b->name);
             } else if (auto sb = midair::find_sports_ball(a.ball)) {
-                double rho = a.rho.empty() ? midair::standard_air_density : parse_number("--rho", a.rho, "a finite number > 0 (kg/m^3)");
+                double rho = rho_of();
                 if (!(p.launch.g > 0 && std::isfinite(p.launch.g))) midair::validate(p.launch);  // names --g
                 p.launch.k = sb->k(rho, p.launch.g);
-                p.drag_note = fmt::format("{}: m = {} kg, d = {} m, c_d = {}, rho = {} kg/m^3", sb->name, sb->mass, sb->diameter, sb->cd, rho);
+                p.drag_note = fmt::format("{}: m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", sb->name, sb->mass, sb->diameter, sb->cd, rho);
             } else {
                 throw UsageError{fmt::format("--ball = '{}': unknown ball; must be one of {} (midair balls lists them)", a.ball, midair::ball_names())};
             }
         } else {
             for (auto [name, val] : {std::pair{"--mass", &a.mass}, {"--diameter", &a.diameter}, {"--cd", &a.cd}})
                 if (val->empty()) throw UsageError{fmt::format("{} is missing: --mass, --diameter and --cd go together", name)};
-            double rho = a.rho.empty() ? midair::standard_air_density : parse_number("--rho", a.rho, "a finite number > 0 (kg/m^3)");
+            double rho = rho_of();
             double m = parse_number("--mass", a.mass, "a finite number > 0 (kg)");
             double d = parse_number("--diameter", a.diameter, "a finite number > 0 (m)");
             double cd = parse_number("--cd", a.cd, "a finite number > 0");
             if (!(p.launch.g > 0 && std::isfinite(p.launch.g))) midair::validate(p.launch);  // names --g
             p.launch.k = midair::k_from_physical(m, d, cd, rho, p.launch.g);
             p.drag_option = "--mass";
-            p.drag_note = fmt::format("from m = {} kg, d = {} m, c_d = {}, rho = {} kg/m^3", a.mass, a.diameter, a.cd, rho);
+            p.drag_note = fmt::format("from m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", a.mass, a.diameter, a.cd, rho);
         }
         if (with_model) {
             auto m = midair::parse_model(a.model);
@@ -873,6 +909,14 @@ int main(int argc, char** argv) {
                   "  midair plot height-time --v0 70 --angle 45 --ball tennis -o yt.pdf\n"
                   "  midair plot range-angle --v0 70 --ball tennis --range 60 -o L.svg\n");
 
+    LaunchArgs air_args;
+    std::string format_air = "text";
+    auto* airc = app.add_subcommand("air", "air density and kinematic viscosity: standard atmosphere or from the weather");
+    add_air_options(airc, air_args);
+    airc->add_option("--format", format_air, "text (default) | json");
+    airc->footer("Examples:\n  midair air --altitude 1200\n  midair air --temperature 30 --pressure 87520 --humidity 40 --format json\n"
+                 "  midair solve --v0 40 --angle 30 --ball baseball-mlb --altitude 1600   # Denver\n");
+
     std::string balls_rho, balls_g = "9.81", format_balls = "text";
     auto* ballsc = app.add_subcommand("balls", "list the ball presets with k and V_term (data/balls.csv, sources cited)");
     ballsc->add_option("--rho", balls_rho, "air density for k, kg/m^3 (default 1.225)");
@@ -892,7 +936,7 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
-        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, optimal, angles, inverse, sweep, contour, nomogram, plot, balls, paper (see 'midair --help')\n", argv[1]);
+        std::fprintf(stderr, "midair: unknown subcommand '%s': must be one of solve, compare, trajectory, optimal, angles, inverse, sweep, contour, nomogram, plot, balls, air, paper (see 'midair --help')\n", argv[1]);
         return 2;
     }
     try {
@@ -920,7 +964,19 @@ int main(int argc, char** argv) {
             if (!m) throw UsageError{fmt::format("--model = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", name)};
             return *m;
         };
-        if (ballsc->parsed()) {
+        if (airc->parsed()) {
+            sub_name = "midair air";
+            format_choice("--format", format_air, {"text", "json"});
+            auto air = parse_air(air_args);
+            if (!air) throw UsageError{"give --altitude, or --temperature and --pressure (and --humidity)"};
+            if (format_air == "json")
+                out = json{{"density", air->density}, {"kinematic_viscosity", air->kinematic_viscosity}, {"temperature", air->temperature},
+                           {"pressure", air->pressure}}.dump(2) + "\n";
+            else
+                out = fmt::format("  density              {:.6g} kg/m^3\n  kinematic viscosity  {:.6g} m^2/s\n"
+                                  "  temperature          {:.2f} K\n  pressure             {:.1f} Pa\n",
+                                  air->density, air->kinematic_viscosity, air->temperature, air->pressure);
+        } else if (ballsc->parsed()) {
             sub_name = "midair balls";
             format_choice("--format", format_balls, {"text", "json", "csv"});
             double rho = balls_rho.empty() ? midair::standard_air_density : parse_number("--rho", balls_rho, "a finite number > 0 (kg/m^3)");
