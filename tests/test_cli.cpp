@@ -179,6 +179,26 @@ TEST(Cli, Balls) {
     expect_usage_error("balls --rho -1", "--rho", "> 0");
 }
 
+// Reynolds-number warnings (the paper's 1e3 < Re < 2e5): a shuttlecock given by mass,
+// diameter and c_d smashed at 80 m/s has Re ~ 3.6e5 at launch; a tennis ball at 20 m/s has
+// Re ~ 9e4 (and ~1e5 at its terminal speed): no warning. --check adds the 1 % comparison.
+TEST(Cli, ValidityWarnings) {
+    RunResult s = run("solve --v0 80 --angle 45 --mass 0.0051 --diameter 0.066 --cd 0.6 --format json");
+    ASSERT_EQ(s.status, 0) << s.err;
+    auto w = nlohmann::json::parse(s.out)["warnings"];
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].get<std::string>().find("launch speed"), std::string::npos);
+    RunResult t = run("solve --v0 20 --angle 45 --ball tennis-itf --format json");
+    EXPECT_TRUE(nlohmann::json::parse(t.out)["warnings"].empty());
+    RunResult tt = run("solve --v0 80 --angle 45 --mass 0.0051 --diameter 0.066 --cd 0.6");
+    EXPECT_NE(tt.err.find("warning: Re = 3.6"), std::string::npos) << tt.err;  // text: on stderr
+    RunResult c = run("solve --v0 80 --angle 45 --ball shuttlecock --check --format json");
+    auto cw = nlohmann::json::parse(c.out)["warnings"];
+    EXPECT_GE(cw.size(), 1u);  // T is off by +1.8 %, theta_d by +2.4 % (Table 1 region)
+    RunResult fine = run("solve --v0 55 --angle 20 --ball baseball --check --format json");
+    EXPECT_TRUE(nlohmann::json::parse(fine.out)["warnings"].empty());  // all within 1 % there
+}
+
 TEST(Cli, Air) {
     RunResult a = run("air --altitude 1200 --format json");
     ASSERT_EQ(a.status, 0) << a.err;

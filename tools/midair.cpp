@@ -115,6 +115,8 @@ void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need
 
 struct ParsedLaunch {
     midair::Launch launch;
+    std::optional<double> diameter;  // of a physical ball: for the Reynolds number
+    double nu = 0;                   // kinematic viscosity of its air, m^2/s
     std::string drag_option;  // which option gave k ("--k", "--vterm", "--ball", "--mass")
     std::string drag_note;    // for text output
     midair::Model model = midair::Model::analytic;
@@ -174,6 +176,8 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
                 double rho = rho_of();
                 if (!(p.launch.g > 0 && std::isfinite(p.launch.g))) midair::validate(p.launch);  // names --g
                 p.launch.k = sb->k(rho, p.launch.g);
+                p.diameter = sb->diameter;
+                p.nu = air ? air->kinematic_viscosity : midair::standard_atmosphere(0).kinematic_viscosity * midair::standard_air_density / rho;
                 p.drag_note = fmt::format("{}: m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", sb->name, sb->mass, sb->diameter, sb->cd, rho);
             } else {
                 throw UsageError{fmt::format("--ball = '{}': unknown ball; must be one of {} (midair balls lists them)", a.ball, midair::ball_names())};
@@ -187,6 +191,8 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
             double cd = parse_number("--cd", a.cd, "a finite number > 0");
             if (!(p.launch.g > 0 && std::isfinite(p.launch.g))) midair::validate(p.launch);  // names --g
             p.launch.k = midair::k_from_physical(m, d, cd, rho, p.launch.g);
+            p.diameter = d;
+            p.nu = air ? air->kinematic_viscosity : midair::standard_atmosphere(0).kinematic_viscosity * midair::standard_air_density / rho;
             p.drag_option = "--mass";
             p.drag_note = fmt::format("from m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", a.mass, a.diameter, a.cd, rho);
         }
@@ -274,14 +280,45 @@ std::string model_description(midair::Model m) {
 
 std::string fmt_num(double v) { return fmt::format("{:.7g}", v); }
 
+// ------------------------------------------------------------------ validity warnings
+/// The paper's quadratic law needs 1e3 < Re < 2e5 (section 1): checked at the launch speed
+/// and at the terminal speed for a ball with a diameter; with check, also whether the
+/// formulas differ from the exact solution by more than 1 % for this launch.
+std::vector<std::string> validity_warnings(const ParsedLaunch& p, bool check) {
+    std::vector<std::string> w;
+    if (p.diameter && p.nu > 0) {
+        auto re_check = [&](double v, const char* what) {
+            double re = v * *p.diameter / p.nu;
+            if (!(re > 1e3 && re < 2e5))
+                w.push_back(fmt::format("Re = {:.3g} at the {} ({:.4g} m/s) is outside 1e3 < Re < 2e5, where the quadratic drag law holds (paper, section 1)",
+                                        re, what, v));
+        };
+        re_check(p.launch.v0, "launch speed");
+        if (p.launch.k > 0) re_check(1 / std::sqrt(p.launch.k), "terminal speed");
+    }
+    if (check && p.launch.k > 0) {
+        auto a = midair::solve(p.launch, midair::Model::analytic), e = midair::solve(p.launch, midair::Model::exact);
+        for (int i = 0; i < 7; ++i) {
+            auto va = value_of(a, i), ve = value_of(e, i);
+            if (va && ve && *ve != 0 && std::fabs(*va / *ve - 1) > 0.01)
+                w.push_back(fmt::format("the analytic {} differs from the exact solution by {:+.2f} % (more than 1 %)", quantities[i].key,
+                                        100 * (*va / *ve - 1)));
+        }
+    }
+    return w;
+}
+
 // ------------------------------------------------------------------ subcommands
-std::string run_solve(const ParsedLaunch& p, const std::string& format) {
+std::string run_solve(const ParsedLaunch& p, const std::string& format, bool check) {
     auto c = midair::solve(p.launch, p.model, p.options);
+    auto warnings = validity_warnings(p, check);
     if (format == "json") {
         json j = characteristics_json(c);
         j["input"] = input_json(p.launch);
+        j["warnings"] = warnings;
         return j.dump(2) + "\n";
     }
+    for (const auto& s : warnings) std::fprintf(stderr, "midair solve: warning: %s\n", s.c_str());
     std::string out = fmt::format("model: {}\ninput: {}\n\n", model_description(p.model), input_line(p));
     for (int i = 0; i < 7; ++i) {
         auto v = value_of(c, i);
@@ -819,6 +856,8 @@ int main(int argc, char** argv) {
     auto* solve = app.add_subcommand("solve", "the seven characteristics of one launch with one model");
     add_launch_options(solve, la, true);
     solve->add_option("--format", format_solve, "text (default) | json");
+    bool solve_check = false;
+    solve->add_flag("--check", solve_check, "also compute the exact solution and warn where the formulas are off by more than 1 %");
     solve->footer(solve_examples);
 
     auto* compare = app.add_subcommand("compare", "analytic formulas against the exact solution, error of each characteristic in %");
@@ -1129,7 +1168,7 @@ int main(int argc, char** argv) {
         } else if (solve->parsed()) {
             sub_name = "midair solve";
             format_choice("--format", format_solve, {"text", "json"});
-            out = run_solve(parse_launch(la, true), format_solve);
+            out = run_solve(parse_launch(la, true), format_solve, solve_check);
         } else if (compare->parsed()) {
             sub_name = "midair compare";
             format_choice("--format", format_compare, {"text", "json"});
