@@ -199,6 +199,27 @@ TEST(Cli, ValidityWarnings) {
     EXPECT_TRUE(nlohmann::json::parse(fine.out)["warnings"].empty());  // all within 1 % there
 }
 
+// Units: a value with a unit suffix gives what its SI value gives, to rounding (the
+// conversion itself rounds once: a few ulps of the input, amplified by the condition of
+// the model, ~1; 1e-13 relative is generous).
+TEST(Cli, UnitSuffixesChangeNothingButUnits) {
+    auto range = [&](const std::string& args) {
+        RunResult r = run("solve " + args + " --model exact --format json");
+        EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+        return nlohmann::json::parse(r.out)["range"].get<double>();
+    };
+    double si = range("--v0 40.2336 --angle 30 --mass 0.145291306015625 --diameter 0.07366 --cd 0.35");
+    double us = range("--v0 90mph --angle 30 --mass 5.125oz --diameter 2.9in --cd 0.35");
+    EXPECT_NEAR(us / si, 1.0, 1e-13);
+    EXPECT_NEAR(range("--v0 144.84096km/h --angle 30 --k 0.001") / range("--v0 40.2336 --angle 30 --k 0.001"), 1.0, 1e-13);
+    EXPECT_NEAR(range("--v0 132ft/s --angle 30 --vterm 131.23359580052493ft/s") / range("--v0 40.2336 --angle 30 --vterm 40"), 1.0, 1e-13);
+    RunResult a = run("air --temperature 86F --pressure 875.2hPa --humidity 40 --format json");
+    RunResult b = run("air --temperature 30 --pressure 87520 --humidity 40 --format json");
+    EXPECT_NEAR(nlohmann::json::parse(a.out)["density"].get<double>() / nlohmann::json::parse(b.out)["density"].get<double>(), 1.0, 1e-13);
+    expect_usage_error("solve --v0 90mps --angle 30 --k 0.001", "--v0", "mph");
+    expect_usage_error("solve --v0 90 --angle 30deg --k 0.001", "--angle", "30deg");
+}
+
 TEST(Cli, Air) {
     RunResult a = run("air --altitude 1200 --format json");
     ASSERT_EQ(a.status, 0) << a.err;

@@ -49,9 +49,52 @@ double parse_number(const std::string& option, const std::string& text, const st
     return v;
 }
 
+
+/// Units accepted as a suffix of a value (--v0 90mph, --diameter 2.9in, --temperature 86F);
+/// a value without a suffix is in SI (degrees Celsius for temperature). Each entry: the
+/// suffix, the factor to SI and, for temperatures, the offset (SI = factor * value + offset).
+struct Unit {
+    const char* name;
+    double factor, offset;
+};
+const std::vector<Unit>& units_of(const std::string& dimension) {
+    static const std::vector<Unit> speed{{"m/s", 1, 0}, {"km/h", 1 / 3.6, 0}, {"mph", 0.44704, 0}, {"ft/s", 0.3048, 0}, {"kn", 1852.0 / 3600, 0}};
+    static const std::vector<Unit> length{{"m", 1, 0}, {"km", 1000, 0}, {"cm", 0.01, 0}, {"mm", 0.001, 0}, {"ft", 0.3048, 0}, {"in", 0.0254, 0}, {"yd", 0.9144, 0}};
+    static const std::vector<Unit> mass{{"kg", 1, 0}, {"g", 0.001, 0}, {"oz", 0.028349523125, 0}, {"lb", 0.45359237, 0}};
+    static const std::vector<Unit> temperature{{"C", 1, 0}, {"F", 5.0 / 9, -32 * 5.0 / 9}, {"K", 1, -273.15}};
+    static const std::vector<Unit> pressure{{"Pa", 1, 0}, {"hPa", 100, 0}, {"kPa", 1000, 0}, {"inHg", 3386.389, 0}, {"mmHg", 133.322387415, 0}};
+    static const std::vector<Unit> none;
+    if (dimension == "speed") return speed;
+    if (dimension == "length") return length;
+    if (dimension == "mass") return mass;
+    if (dimension == "temperature") return temperature;
+    if (dimension == "pressure") return pressure;
+    return none;
+}
+
+/// A number with an optional unit suffix of the given dimension, converted to SI.
+double parse_quantity(const std::string& option, const std::string& text, const std::string& range, const std::string& dimension) {
+    double v = 0;
+    const char* b = text.data();
+    const char* e = b + text.size();
+    auto [ptr, ec] = std::from_chars(b, e, v);
+    if (text.empty() || ec != std::errc() || ptr == b)
+        throw UsageError{fmt::format("{} = '{}': not a number; must be {}", option, text, range)};
+    std::string suffix(ptr, e);
+    while (!suffix.empty() && suffix.front() == ' ') suffix.erase(suffix.begin());
+    if (suffix.empty()) return v;
+    std::string list;
+    for (const auto& u : units_of(dimension)) {
+        if (suffix == u.name) return u.factor * v + u.offset;
+        list += (list.empty() ? "" : ", ") + std::string(u.name);
+    }
+    if (list.empty()) throw UsageError{fmt::format("{} = '{}': not a number; must be {}", option, text, range)};
+    throw UsageError{fmt::format("{} = '{}': unknown unit '{}'; use one of {} (or none: SI); must be {}", option, text, suffix, list, range)};
+}
+
 /// --range: a finite number > 0 (m).
 double parse_range(const std::string& text) {
-    double r = parse_number("--range", text, "a finite number > 0 (m)");
+    double r = parse_quantity("--range", text, "a finite number > 0 (m)", "length");
     if (!(r > 0 && std::isfinite(r))) throw UsageError{fmt::format("--range = {}: must be a finite number > 0 (m)", text)};
     return r;
 }
@@ -78,14 +121,14 @@ std::optional<midair::Air> parse_air(const LaunchArgs& a) {
     if (!a.altitude.empty() && weather)
         throw UsageError{"--altitude and --temperature/--pressure/--humidity: give the air one way, not two"};
     try {
-        if (!a.altitude.empty()) return midair::standard_atmosphere(parse_number("--altitude", a.altitude, "a number in [0, 11000] (m)"));
+        if (!a.altitude.empty()) return midair::standard_atmosphere(parse_quantity("--altitude", a.altitude, "a number in [0, 11000] (m)", "length"));
         if (!weather) return std::nullopt;
         if (a.temperature.empty() || a.pressure.empty())
             throw UsageError{fmt::format("{} is missing: --temperature and --pressure go together", a.temperature.empty() ? "--temperature" : "--pressure")};
         double rh = a.humidity.empty() ? 0 : parse_number("--humidity", a.humidity, "a number in [0, 100] (%)");
         if (!(rh >= 0 && rh <= 100)) throw UsageError{fmt::format("--humidity = {}: must be a number in [0, 100] (%)", a.humidity)};
-        return midair::humid_air(parse_number("--temperature", a.temperature, "a number in [-50, 60] (deg C)"),
-                                 parse_number("--pressure", a.pressure, "a number in [10000, 120000] (Pa)"), rh / 100);
+        return midair::humid_air(parse_quantity("--temperature", a.temperature, "a number in [-50, 60] (deg C)", "temperature"),
+                                 parse_quantity("--pressure", a.pressure, "a number in [10000, 120000] (Pa)", "pressure"), rh / 100);
     } catch (const midair::invalid_input& e) {
         throw UsageError{fmt::format("--{} = {}: must be {}", e.parameter(), e.value(), e.valid_range())};
     }
@@ -132,7 +175,7 @@ std::string option_of(const std::string& parameter, const ParsedLaunch& p) {
 /// values 1 m/s and 45 deg, which the caller replaces by what it solves for.
 ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_required = true) {
     ParsedLaunch p;
-    p.launch.v0 = a.v0.empty() ? 1.0 : parse_number("--v0", a.v0, "a finite number in (0, 1e6] (m/s)");
+    p.launch.v0 = a.v0.empty() ? 1.0 : parse_quantity("--v0", a.v0, "a finite number in (0, 1e6] (m/s)", "speed");
     p.launch.angle_deg = a.angle.empty() ? 45.0 : parse_number("--angle", a.angle, "a number in (0, 90] (degrees)");
     p.launch.g = parse_number("--g", a.g, "a finite number in (0, 1e4] (m/s^2)");
     std::vector<std::string> given;
@@ -162,7 +205,7 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
             p.launch.k = parse_number("--k", a.k, "a finite number >= 0 (s^2/m^2)");
             p.drag_option = "--k";
         } else if (!a.vterm.empty()) {
-            p.launch.k = midair::k_from_terminal_speed(parse_number("--vterm", a.vterm, "a finite number > 0 (m/s)"));
+            p.launch.k = midair::k_from_terminal_speed(parse_quantity("--vterm", a.vterm, "a finite number > 0 (m/s)", "speed"));
             p.drag_option = "--vterm";
             p.drag_note = fmt::format("from V_term = {} m/s", a.vterm);
         } else if (!a.ball.empty()) {
@@ -186,8 +229,8 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
             for (auto [name, val] : {std::pair{"--mass", &a.mass}, {"--diameter", &a.diameter}, {"--cd", &a.cd}})
                 if (val->empty()) throw UsageError{fmt::format("{} is missing: --mass, --diameter and --cd go together", name)};
             double rho = rho_of();
-            double m = parse_number("--mass", a.mass, "a finite number > 0 (kg)");
-            double d = parse_number("--diameter", a.diameter, "a finite number > 0 (m)");
+            double m = parse_quantity("--mass", a.mass, "a finite number > 0 (kg)", "mass");
+            double d = parse_quantity("--diameter", a.diameter, "a finite number > 0 (m)", "length");
             double cd = parse_number("--cd", a.cd, "a finite number > 0");
             if (!(p.launch.g > 0 && std::isfinite(p.launch.g))) midair::validate(p.launch);  // names --g
             p.launch.k = midair::k_from_physical(m, d, cd, rho, p.launch.g);
