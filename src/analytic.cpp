@@ -28,6 +28,7 @@
 #include <numbers>
 
 #include "angles.hpp"
+#include "midair/error.hpp"
 #include "series.hpp"
 
 namespace midair {
@@ -113,6 +114,9 @@ const Tan89& tan89() {
 
 AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     validate(launch);
+    if (launch.height != 0)
+        throw invalid_input("height", format_value(launch.height),
+                            "0 for the analytic model: formulas (4)-(8) assume launch and landing at y = 0 (use the exact or rk4 model)");
     const double V0 = launch.v0, g = launch.g;
     const double V02g = V0 * V0 / g;
     const detail::SinCos t0 = detail::sincos_deg(launch.angle_deg);

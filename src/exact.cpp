@@ -15,6 +15,8 @@
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -122,23 +124,37 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     const double p = k * V0 * V0;
     const auto [s0, c0] = detail::sincos_deg(launch.angle_deg);
 
+    const double h0 = launch.height;
+    auto check_drop = [&](double rise) {
+        if (!(rise + h0 > 0))
+            throw invalid_input("height", format_value(h0),
+                                fmt::format("above {:.10g} m: the landing level must lie below the apex (rise {:.10g} m)", -rise, rise));
+    };
     if (k == 0 || c0 == 0) {
-        // Closed forms: the parabola, or the vertical throw (notes, section 3).
+        // Closed forms: the parabola, or the vertical throw (notes, section 3), each with a
+        // launch height: the descent from rest through D = rise + h0 takes
+        // t = acosh(exp(g k D)) / (g sqrt k) under quadratic drag (asinh(sqrt p) when h0 = 0).
         if (k == 0) {
-            const double V02g = V0 * V0 / g;
-            r.range = 2 * V02g * s0 * c0;
-            r.apex_x = V02g * s0 * c0;
-            r.max_height = V02g * s0 * s0 / 2;
-            r.ascent_time = V0 * s0 / g;
-            r.flight_time = 2 * r.ascent_time;
-            r.impact_angle = -launch.angle_deg;
+            const double vx = V0 * c0, vy = V0 * s0, rise = vy * vy / (2 * g);
+            check_drop(rise);
+            const double vd = std::sqrt(vy * vy + 2 * g * h0);  // vertical speed at impact
+            r.ascent_time = vy / g;
+            r.flight_time = (vy + vd) / g;
+            r.apex_x = vx * r.ascent_time;
+            r.range = vx * r.flight_time;
+            r.max_height = rise + h0;
+            r.impact_angle = -std::atan2(vd, vx) * rad2deg;
             r.asymptote_x.reset();
         } else {
             const double sp = std::sqrt(p), sk = std::sqrt(k);
+            const double rise = std::log1p(p) / (2 * g * k);
+            check_drop(rise);
+            const double x = g * k * (rise + h0);  // acosh(e^x) = x + log(1 + sqrt(1 - e^(-2x)))
+            const double acosh_exp = x + std::log1p(std::sqrt(-std::expm1(-2 * x)));
             r.range = r.apex_x = 0;
-            r.max_height = std::log1p(p) / (2 * g * k);
+            r.max_height = rise + h0;
             r.ascent_time = std::atan(sp) / (g * sk);
-            r.flight_time = r.ascent_time + std::asinh(sp) / (g * sk);
+            r.flight_time = r.ascent_time + (h0 == 0 ? std::asinh(sp) : acosh_exp) / (g * sk);
             r.impact_angle = -90;
             r.asymptote_x = 0.0;
         }
@@ -160,13 +176,17 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
         return V3{V2, V2 * tn, V0 * c0 / (std::sqrt(den) * cs)};
     };
     const V3 up = graded(up_f, 0.0, th0r, s_up);
-    const double x_a = up.x / g, H = up.y / g, t_a = up.t / g;
+    const double x_a = up.x / g, H = up.y / g, t_a = up.t / g;  // H: the rise above the launch
+    check_drop(H);
+    const double drop = H + h0;  // from the apex down to the landing level
 
     // descending: phi = -theta. The impact angle is solved for in phi when it is below 45
     // degrees and in psi = 90 deg - phi otherwise, so that the unknown keeps its relative
     // precision whether the impact is near horizontal (tiny theta0) or near vertical.
     // Near-vertical impacts have a layer at psi ~ c0 sqrt(p / P1).
-    const double phi_guess = -AnalyticLaunch(launch).characteristics().impact_angle / rad2deg;
+    Launch level = launch;  // the analytic model knows no height: its angle is only a guess
+    level.height = 0;
+    const double phi_guess = -AnalyticLaunch(level).characteristics().impact_angle / rad2deg;
     const bool by_psi = phi_guess > pi / 4;
     // sin and cos of phi at the integration variable v (phi, or psi)
     auto sc = [by_psi](double v) {
@@ -211,15 +231,15 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     double v_lo, v_hi;
     if (by_psi) {
         v_lo = 1e-3 * v_guess, v_hi = pi / 2;
-        while (descent(v_lo).y < H) v_lo *= 1e-3;
+        while (descent(v_lo).y < drop) v_lo *= 1e-3;
     } else {
         v_lo = 0, v_hi = std::min(4 * v_guess, pi / 2 * (1 - 1e-9));
-        while (descent(v_hi).y < H) v_hi = 0.5 * (v_hi + pi / 2);
+        while (descent(v_hi).y < drop) v_hi = 0.5 * (v_hi + pi / 2);
     }
     auto fn = [&](double v) {
         auto [sp, cp] = sc(v);
         double dY = W2 / F.den_down_sc(sp, cp) * (sp / cp) / g;
-        return std::pair<double, double>(Yd(v) - H, sgn * dY);
+        return std::pair<double, double>(Yd(v) - drop, sgn * dY);
     };
     std::uintmax_t iters = 60;
     const double vd = boost::math::tools::newton_raphson_iterate(fn, v_guess, v_lo, v_hi, 50, iters);
@@ -236,7 +256,7 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
 
     r.range = L;
     r.apex_x = x_a;
-    r.max_height = H;
+    r.max_height = drop;
     r.flight_time = T;
     r.ascent_time = t_a;
     r.impact_angle = -phid * rad2deg;
@@ -256,7 +276,7 @@ std::vector<State> ExactLaunch::sample(int n) const {
         ds[3] = -g - g * k * V * s[3];
     };
     const auto [s0, c0] = detail::sincos_deg(launch_.angle_deg);
-    S s{0, 0, launch_.v0 * c0, launch_.v0 * s0};
+    S s{0, launch_.height, launch_.v0 * c0, launch_.v0 * s0};
     const double T = result_.flight_time;
     std::vector<double> times(n);
     for (int i = 0; i < n; ++i) times[i] = T * i / (n - 1);

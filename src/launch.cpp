@@ -21,6 +21,7 @@ void validate(const Launch& l) {
     require(l.angle_deg > 0 && l.angle_deg <= 90, "angle", l.angle_deg, "a number in (0, 90] (degrees)");
     require(l.k >= 0 && std::isfinite(l.k), "k", l.k, "a finite number >= 0 (s^2/m^2)");
     require(l.g > 0 && l.g <= 1e4, "g", l.g, "a finite number in (0, 1e4] (m/s^2)");
+    require(std::fabs(l.height) <= 1e6, "height", l.height, "a finite number in [-1e6, 1e6] (m)");
     double p = l.k * l.v0 * l.v0;
     if (!(p <= max_drag_parameter))
         throw invalid_input("k", format_value(l.k),

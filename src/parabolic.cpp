@@ -1,6 +1,12 @@
 #include "midair/parabolic.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
 #include "angles.hpp"
+#include "midair/error.hpp"
 
 namespace midair {
 
@@ -10,12 +16,24 @@ Characteristics solve_parabolic(const Launch& launch) {
     const double V02g = launch.v0 * launch.v0 / launch.g;
     Characteristics r;
     r.model = Model::parabolic;
-    r.range = 2 * V02g * s0 * c0;
     r.apex_x = V02g * s0 * c0;
-    r.max_height = V02g * s0 * s0 / 2;
-    r.flight_time = 2 * launch.v0 * s0 / launch.g;
     r.ascent_time = launch.v0 * s0 / launch.g;
-    r.impact_angle = -launch.angle_deg;
+    if (launch.height == 0) {
+        r.range = 2 * V02g * s0 * c0;
+        r.max_height = V02g * s0 * s0 / 2;
+        r.flight_time = 2 * launch.v0 * s0 / launch.g;
+        r.impact_angle = -launch.angle_deg;
+        return r;
+    }
+    const double vx = launch.v0 * c0, vy = launch.v0 * s0, g = launch.g, rise = vy * vy / (2 * g);
+    if (!(rise + launch.height > 0))
+        throw invalid_input("height", format_value(launch.height),
+                            fmt::format("above {:.10g} m: the landing level must lie below the apex", -rise));
+    const double vd = std::sqrt(vy * vy + 2 * g * launch.height);
+    r.flight_time = (vy + vd) / g;
+    r.range = vx * r.flight_time;
+    r.max_height = rise + launch.height;
+    r.impact_angle = -std::atan2(vd, vx) * (180 / std::numbers::pi);
     return r;
 }
 

@@ -67,7 +67,7 @@ void check_step(double step) {
 
 Y initial(const Launch& l) {
     auto [s0, c0] = detail::sincos_deg(l.angle_deg);
-    return {0, 0, l.v0 * c0, l.v0 * s0};
+    return {0, l.height, l.v0 * c0, l.v0 * s0};
 }
 
 constexpr double rad2deg = 180 / std::numbers::pi;
@@ -101,6 +101,8 @@ Characteristics solve_rk4(const Launch& launch, double h) {
             r.apex_x = hermite(s, ds, s1, ds1, 0, h, tau);
             r.max_height = hermite(s, ds, s1, ds1, 1, h, tau);
             apex = true;
+            if (!(r.max_height > 0))
+                throw invalid_input("height", format_value(launch.height), "such that the landing level lies below the apex");
         }
         if (apex && s1[1] <= 0) {
             double tau = crossing(s, ds, s1, ds1, 1, h, tau_apex);

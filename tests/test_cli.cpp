@@ -220,6 +220,18 @@ TEST(Cli, UnitSuffixesChangeNothingButUnits) {
     expect_usage_error("solve --v0 90 --angle 30deg --k 0.001", "--angle", "30deg");
 }
 
+TEST(Cli, Height) {
+    RunResult e = run("solve --v0 40 --angle 30 --ball baseball-mlb --height 1 --model exact --format json");
+    ASSERT_EQ(e.status, 0) << e.err;
+    auto j = nlohmann::json::parse(e.out);
+    EXPECT_EQ(j["input"]["height"], 1.0);
+    RunResult f = run("solve --v0 40 --angle 30 --ball baseball-mlb --height 100cm --model exact --format json");
+    EXPECT_NEAR(nlohmann::json::parse(f.out)["range"].get<double>() / j["range"].get<double>(), 1.0, 1e-12);
+    expect_usage_error("solve --v0 40 --angle 30 --ball baseball --height 1", "--height", "analytic");
+    expect_usage_error("solve --v0 10 --angle 30 --ball baseball --height -50 --model exact", "--height", "below the apex");
+    expect_usage_error("solve --v0 10 --angle 30 --ball baseball --height nan --model exact", "--height", "nan");
+}
+
 TEST(Cli, Air) {
     RunResult a = run("air --altitude 1200 --format json");
     ASSERT_EQ(a.status, 0) << a.err;

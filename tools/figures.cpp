@@ -28,7 +28,7 @@ plot::Series trajectory(const Launch& l, Model m, const SolveOptions& o, bool he
         double vx = c.apex_x / c.ascent_time, vy = c.ascent_time * l.g;
         for (int i = 0; i < n; ++i) {
             double t = c.flight_time * i / (n - 1);
-            pts.push_back({t, vx * t, vy * t - l.g * t * t / 2, vx, vy - l.g * t});
+            pts.push_back({t, vx * t, l.height + vy * t - l.g * t * t / 2, vx, vy - l.g * t});
         }
     }
     for (const auto& p : pts) s.rows.push_back({height_time ? p.t : p.x, p.y});

@@ -103,6 +103,7 @@ double parse_range(const std::string& text) {
 struct LaunchArgs {
     std::string v0, angle, k, vterm, ball, mass, diameter, cd, rho, g = "9.81";
     std::string altitude, temperature, pressure, humidity;  // air, instead of --rho
+    std::string height;                                     // launch height above the landing level
     std::string model = "analytic", step = "0.001";
 };
 
@@ -149,6 +150,7 @@ void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need
     app->add_option("--cd", a.cd, "drag coefficient c_d (> 0)");
     app->add_option("--rho", a.rho, "air density rho, kg/m^3 (> 0, default 1.225): k = rho c_d (pi d^2/4) / (2 m g)");
     add_air_options(app, a);
+    app->add_option("--height", a.height, "launch height above the landing level, m (negative: landing above; exact, rk4, parabolic)");
     app->add_option("--g", a.g, "gravity g, m/s^2 (0 < g <= 1e4, default 9.81)");
     if (with_model) {
         app->add_option("--model", a.model, "analytic (default) | exact | rk4 | parabolic");
@@ -178,6 +180,7 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
     p.launch.v0 = a.v0.empty() ? 1.0 : parse_quantity("--v0", a.v0, "a finite number in (0, 1e6] (m/s)", "speed");
     p.launch.angle_deg = a.angle.empty() ? 45.0 : parse_number("--angle", a.angle, "a number in (0, 90] (degrees)");
     p.launch.g = parse_number("--g", a.g, "a finite number in (0, 1e4] (m/s^2)");
+    if (!a.height.empty()) p.launch.height = parse_quantity("--height", a.height, "a finite number in [-1e6, 1e6] (m)", "length");
     std::vector<std::string> given;
     if (!a.k.empty()) given.push_back("--k");
     if (!a.vterm.empty()) given.push_back("--vterm");
@@ -292,7 +295,7 @@ std::optional<double> value_of(const midair::Characteristics& c, int i) {
 }
 
 json input_json(const midair::Launch& l) {
-    return json{{"v0", l.v0}, {"angle", l.angle_deg}, {"k", l.k}, {"g", l.g}};
+    return json{{"v0", l.v0}, {"angle", l.angle_deg}, {"k", l.k}, {"g", l.g}, {"height", l.height}};
 }
 
 json characteristics_json(const midair::Characteristics& c) {
@@ -427,7 +430,7 @@ std::string run_trajectory(const ParsedLaunch& p, const std::string& format, int
             double vx = c.apex_x / c.ascent_time, vy = c.ascent_time * p.launch.g;  // V0 cos, V0 sin
             for (int i = 0; i < points; ++i) {
                 double t = c.flight_time * i / (points - 1);
-                st.push_back({t, vx * t, vy * t - p.launch.g * t * t / 2, vx, vy - p.launch.g * t});
+                st.push_back({t, vx * t, p.launch.height + vy * t - p.launch.g * t * t / 2, vx, vy - p.launch.g * t});
             }
             formula = "parabolic: no drag";
         }

@@ -7,7 +7,7 @@
 // Domain (checked by validate(); anything else throws midair::invalid_input):
 //   0 < v0 <= 1e6 m/s, 0 < angle_deg <= 90, 0 <= k (s^2/m^2), 0 < g <= 1e4 m/s^2,
 //   p = k v0^2 <= 1e8 (dimensionless drag; beyond it a flight is shorter than 1e-8 v0^2/g
-//   and none of the models has been verified there), all finite.
+//   and none of the models has been verified there), |height| <= 1e6 m, all finite.
 // Angles are in degrees in the API: degrees are what users give, and they let midair
 // compute cos(theta0) near 90 degrees as sin(90 - theta0) without cancellation.
 #pragma once
@@ -19,6 +19,11 @@ struct Launch {
     double angle_deg = 0;  ///< launch angle theta0, degrees above the horizontal
     double k = 0;          ///< drag constant k = 1/V_term^2, s^2/m^2 (0: no drag)
     double g = 9.81;       ///< gravity, m/s^2
+    /// Height of the launch point above the landing level, m (negative: the landing level
+    /// is above the launch). The paper's formulas assume 0; the exact, rk4 and parabolic
+    /// models take any height whose landing level lies below the apex. Heights are
+    /// measured from the landing level: max_height is the apex's height above it.
+    double height = 0;
 };
 
 /// Throws midair::invalid_input naming the first parameter outside the domain.

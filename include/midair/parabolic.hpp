@@ -2,6 +2,8 @@
 //
 // H = V0^2 sin^2(theta0) / (2 g), L = V0^2 sin(2 theta0) / g, T = 2 V0 sin(theta0) / g,
 // x_a = L/2, t_a = T/2, theta_d = -theta0, no asymptote. The drag constant k is ignored.
+// With a launch height h0 (Launch::height): T = (vy + sqrt(vy^2 + 2 g h0))/g, L = vx T,
+// H = h0 + vy^2/(2g), theta_d = -atan(sqrt(vy^2 + 2 g h0)/vx).
 #pragma once
 
 #include "midair/characteristics.hpp"

@@ -1,0 +1,58 @@
+// Launch height: the exact model (quadratures, theta as variable) against rk4 (Cartesian
+// time stepping, an independent method) at a small step, the closed forms with a height,
+// and the refusals (analytic model; landing level above the apex).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "midair/midair.hpp"
+#include "reference.hpp"
+
+namespace {
+
+using namespace midair;
+
+// rk4 at 0.1 ms has a truncation error ~1e-14 relative on these flights; 1e-9 is the issue's
+// requirement for heights (it asks 1e-9 against an independent integration).
+TEST(Height, ExactAgreesWithRk4) {
+    for (double h0 : {1.0, 10.0, -1.0, 100.0}) {
+        for (double angle : {5.0, 30.0, 60.0, 85.0}) {
+            Launch l{40, angle, 0.000643, 9.81, h0};
+            if (h0 < 0 && angle < 10) continue;  // the rise is below 1 m there: unreachable
+            auto e = test::values(solve_exact(l)), r = test::values(solve_rk4(l, 1e-4));
+            for (int i = 0; i < 6; ++i)
+                EXPECT_NEAR(*e[i] / *r[i], 1.0, 1e-9) << test::names[i] << " h0=" << h0 << " angle=" << angle;
+        }
+    }
+}
+
+TEST(Height, ClosedFormsWithHeight) {
+    // no drag: the parabola from a height, against rk4 (exact for a quadratic y(t))
+    Launch l{20, 35, 0, 9.81, 3};
+    auto p = solve_parabolic(l), e = solve_exact(l), r = solve_rk4(l, 1e-3);
+    EXPECT_NEAR(p.range / r.range, 1.0, 1e-12);
+    EXPECT_NEAR(e.flight_time / r.flight_time, 1.0, 1e-12);
+    EXPECT_NEAR(p.max_height, 3 + std::pow(20 * std::sin(35 * M_PI / 180), 2) / (2 * 9.81), 1e-12);
+    // vertical throw from 2 m with drag: the descent through rise + 2 m
+    Launch v{30, 90, 0.002, 9.81, 2};
+    auto ev = solve_exact(v), rv = solve_rk4(v, 1e-4);
+    EXPECT_NEAR(ev.flight_time / rv.flight_time, 1.0, 1e-9);
+    EXPECT_NEAR(ev.max_height / rv.max_height, 1.0, 1e-9);
+}
+
+TEST(Height, Refusals) {
+    EXPECT_THROW(solve_analytic({40, 30, 0.001, 9.81, 1}), invalid_input);
+    for (Model m : {Model::exact, Model::rk4, Model::parabolic}) {
+        try {
+            solve({10, 30, 0.001, 9.81, -50}, m);  // the apex is ~1.2 m above the launch
+            ADD_FAILURE() << to_string(m);
+        } catch (const invalid_input& ex) {
+            EXPECT_EQ(ex.parameter(), "height");
+        }
+    }
+    auto pts = ExactLaunch({40, 30, 0.001, 9.81, 1.5}).sample(3);
+    EXPECT_EQ(pts.front().y, 1.5);
+    EXPECT_NEAR(pts.back().y, 0, 1e-9);
+}
+
+}  // namespace
