@@ -114,6 +114,9 @@ const Tan89& tan89() {
 
 AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     validate(launch);
+    if (launch.wind != 0)
+        throw invalid_input("wind", format_value(launch.wind),
+                            "0 for the analytic model: formulas (4)-(8) assume still air (use the exact or rk4 model)");
     if (launch.height != 0)
         throw invalid_input("height", format_value(launch.height),
                             "0 for the analytic model: formulas (4)-(8) assume launch and landing at y = 0 (use the exact or rk4 model)");

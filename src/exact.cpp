@@ -114,10 +114,66 @@ struct Flight {
     }
 };
 
+/// With wind, V(theta) of (2) no longer holds (drag acts on the air-relative velocity);
+/// the exact model then integrates the equations of motion in Cartesian form with Boost's
+/// Dormand-Prince 5(4) at relative and absolute tolerance 1e-14 and locates the apex
+/// (vy = 0) and the impact (y = 0) on its dense output by TOMS 748. No asymptote.
+Characteristics exact_with_wind(const Launch& l) {
+    namespace odeint = boost::numeric::odeint;
+    using S = std::array<double, 4>;  // x, y, vx, vy
+    const double g = l.g, k = l.k, w = l.wind;
+    auto rhs = [g, k, w](const S& s, S& ds, double) {
+        double ux = s[2] - w, V = std::hypot(ux, s[3]);
+        ds = {s[2], s[3], -g * k * V * ux, -g - g * k * V * s[3]};
+    };
+    const auto [s0, c0] = detail::sincos_deg(l.angle_deg);
+    auto stepper = odeint::make_dense_output(1e-14, 1e-14, odeint::runge_kutta_dopri5<S>());
+    stepper.initialize(S{0, l.height, l.v0 * c0, l.v0 * s0}, 0.0, 1e-4 * l.v0 / g);
+    Characteristics r;
+    r.model = Model::exact;
+    bool apex = false;
+    auto at = [&](double t) {
+        S x;
+        stepper.calc_state(t, x);
+        return x;
+    };
+    auto locate = [&](int i, double t0, double t1) {
+        std::uintmax_t it = 200;
+        auto f = [&](double t) { return at(t)[i]; };
+        auto br = boost::math::tools::toms748_solve(f, t0, t1, boost::math::tools::eps_tolerance<double>(52), it);
+        return 0.5 * (br.first + br.second);
+    };
+    for (long n = 0; n < 10000000; ++n) {
+        auto [t0, t1] = stepper.do_step(rhs);
+        const S& s = stepper.current_state();
+        if (!apex && s[3] <= 0) {
+            double ta = at(t0)[3] > 0 ? locate(3, t0, t1) : t0;
+            S sa = at(ta);
+            r.ascent_time = ta, r.apex_x = sa[0], r.max_height = sa[1];
+            apex = true;
+            if (!(r.max_height > 0))
+                throw invalid_input("height", format_value(l.height), "such that the landing level lies below the apex");
+        }
+        if (apex && s[1] <= 0) {
+            double lo = std::max(t0, r.ascent_time);
+            double td = at(lo)[1] > 0 ? locate(1, lo, t1) : lo;
+            S sd = at(td);
+            r.flight_time = td, r.range = sd[0];
+            r.impact_angle = std::atan2(sd[3], sd[2]) * rad2deg;
+            return r;
+        }
+    }
+    throw invalid_input("v0", format_value(l.v0), "a launch whose flight ends within 1e7 integration steps");
+}
+
 }  // namespace
 
 ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     validate(launch);
+    if (launch.wind != 0 && launch.k > 0) {
+        result_ = exact_with_wind(launch);
+        return;
+    }
     Characteristics& r = result_;
     r.model = Model::exact;
     const double V0 = launch.v0, g = launch.g, k = launch.k;
@@ -186,6 +242,7 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     // Near-vertical impacts have a layer at psi ~ c0 sqrt(p / P1).
     Launch level = launch;  // the analytic model knows no height: its angle is only a guess
     level.height = 0;
+    level.wind = 0;
     const double phi_guess = -AnalyticLaunch(level).characteristics().impact_angle / rad2deg;
     const bool by_psi = phi_guess > pi / 4;
     // sin and cos of phi at the integration variable v (phi, or psi)
@@ -267,12 +324,12 @@ std::vector<State> ExactLaunch::sample(int n) const {
     if (n < 2) throw invalid_input("points", std::to_string(n), "an integer >= 2");
     namespace odeint = boost::numeric::odeint;
     using S = std::array<double, 4>;  // x, y, vx, vy
-    const double g = launch_.g, k = launch_.k;
-    auto rhs = [g, k](const S& s, S& ds, double) {
-        double V = std::hypot(s[2], s[3]);
+    const double g = launch_.g, k = launch_.k, w = launch_.wind;
+    auto rhs = [g, k, w](const S& s, S& ds, double) {
+        double ux = s[2] - w, V = std::hypot(ux, s[3]);
         ds[0] = s[2];
         ds[1] = s[3];
-        ds[2] = -g * k * V * s[2];
+        ds[2] = -g * k * V * ux;
         ds[3] = -g - g * k * V * s[3];
     };
     const auto [s0, c0] = detail::sincos_deg(launch_.angle_deg);

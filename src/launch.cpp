@@ -22,6 +22,7 @@ void validate(const Launch& l) {
     require(l.k >= 0 && std::isfinite(l.k), "k", l.k, "a finite number >= 0 (s^2/m^2)");
     require(l.g > 0 && l.g <= 1e4, "g", l.g, "a finite number in (0, 1e4] (m/s^2)");
     require(std::fabs(l.height) <= 1e6, "height", l.height, "a finite number in [-1e6, 1e6] (m)");
+    require(std::fabs(l.wind) <= 1e3, "wind", l.wind, "a finite number in [-1000, 1000] (m/s)");
     double p = l.k * l.v0 * l.v0;
     if (!(p <= max_drag_parameter))
         throw invalid_input("k", format_value(l.k),

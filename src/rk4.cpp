@@ -15,10 +15,10 @@ namespace {
 using Y = std::array<double, 4>;  // x, y, vx, vy
 
 struct System {
-    double g, k;
+    double g, k, w;  // w: horizontal wind; drag acts on the air-relative velocity
     Y operator()(const Y& s) const {
-        double V = std::hypot(s[2], s[3]);
-        return {s[2], s[3], -g * k * V * s[2], -g - g * k * V * s[3]};
+        double ux = s[2] - w, V = std::hypot(ux, s[3]);
+        return {s[2], s[3], -g * k * V * ux, -g - g * k * V * s[3]};
     }
 };
 
@@ -77,12 +77,12 @@ constexpr double rad2deg = 180 / std::numbers::pi;
 Characteristics solve_rk4(const Launch& launch, double h) {
     validate(launch);
     check_step(h);
-    const double rate = launch.g * launch.k * launch.v0;
+    const double rate = launch.g * launch.k * (launch.v0 + std::fabs(launch.wind));  // air-relative speed bound
     if (h * rate > rk4_max_rate_step)
         throw invalid_input("step", format_value(h),
                             fmt::format("at most {:.6g} s for this launch (g k v0 step <= {}; rk4 is unstable beyond)",
                                         rk4_max_rate_step / rate, rk4_max_rate_step));
-    const System f{launch.g, launch.k};
+    const System f{launch.g, launch.k, launch.wind};
     Characteristics r;
     r.model = Model::rk4;
     Y s = initial(launch);
@@ -115,7 +115,7 @@ Characteristics solve_rk4(const Launch& launch, double h) {
         s = s1;
         t += h;
     }
-    if (launch.k == 0) return r;
+    if (launch.k == 0 || launch.wind != 0) return r;  // no asymptote without drag or with wind
     // asymptote: continue until the remaining drift vx / (g sqrt k) is below 1e-12 of x
     const double decay = launch.g * std::sqrt(launch.k);
     for (long n = 0; n < 100000000; ++n) {
@@ -130,7 +130,7 @@ Characteristics solve_rk4(const Launch& launch, double h) {
 std::vector<State> sample_rk4(const Launch& launch, int n, double h) {
     if (n < 2) throw invalid_input("points", std::to_string(n), "an integer >= 2");
     const Characteristics c = solve_rk4(launch, h);
-    const System f{launch.g, launch.k};
+    const System f{launch.g, launch.k, launch.wind};
     std::vector<State> out;
     out.reserve(n);
     Y s = initial(launch);

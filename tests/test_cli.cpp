@@ -230,6 +230,13 @@ TEST(Cli, Height) {
     expect_usage_error("solve --v0 40 --angle 30 --ball baseball --height 1", "--height", "analytic");
     expect_usage_error("solve --v0 10 --angle 30 --ball baseball --height -50 --model exact", "--height", "below the apex");
     expect_usage_error("solve --v0 10 --angle 30 --ball baseball --height nan --model exact", "--height", "nan");
+    RunResult w = run("solve --v0 40 --angle 30 --ball baseball-mlb --height 1 --wind -3 --model exact --format json");
+    ASSERT_EQ(w.status, 0) << w.err;
+    auto wj = nlohmann::json::parse(w.out);
+    EXPECT_TRUE(wj["asymptote_x"].is_null());  // no asymptote with wind
+    EXPECT_EQ(wj["input"]["wind"], -3.0);
+    expect_usage_error("solve --v0 40 --angle 30 --ball baseball --wind 2", "--wind", "analytic");
+    expect_usage_error("solve --v0 40 --angle 30 --ball baseball --wind 2000 --model exact", "--wind", "[-1000, 1000]");
 }
 
 TEST(Cli, Air) {

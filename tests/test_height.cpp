@@ -56,3 +56,32 @@ TEST(Height, Refusals) {
 }
 
 }  // namespace
+
+namespace {
+
+// The check: a baseball hit from 1 m into a 3 m/s headwind. The exact model (with
+// wind: adaptive Dormand-Prince at 1e-14 with events on its dense output) against rk4 at
+// 0.1 ms (fixed-step classical Runge-Kutta with Hermite events): 1e-9 on every
+// characteristic (there is no asymptote with wind).
+TEST(Wind, BaseballFromOneMetreIntoAHeadwind) {
+    for (double wind : {-3.0, 3.0, -10.0}) {
+        Launch l{40, 30, find_sports_ball("baseball-mlb")->k(1.225, 9.81), 9.81, 1.0, wind};
+        auto e = solve_exact(l), r = solve_rk4(l, 1e-4);
+        auto ve = test::values(e), vr = test::values(r);
+        for (int i = 0; i < 6; ++i) EXPECT_NEAR(*ve[i] / *vr[i], 1.0, 1e-9) << test::names[i] << " wind " << wind;
+        EXPECT_FALSE(e.asymptote_x.has_value());
+        EXPECT_FALSE(r.asymptote_x.has_value());
+    }
+    // a tailwind carries further than still air, a headwind less
+    Launch still{40, 30, 0.000643, 9.81, 1.0, 0.0}, tail = still, head = still;
+    tail.wind = 3, head.wind = -3;
+    EXPECT_GT(solve_exact(tail).range, solve_exact(still).range);
+    EXPECT_LT(solve_exact(head).range, solve_exact(still).range);
+    // the wind path at a vanishing wind tends to the quadrature path
+    Launch tiny = still;
+    tiny.wind = 1e-12;
+    EXPECT_NEAR(solve_exact(tiny).range / solve_exact(still).range, 1.0, 1e-11);
+    EXPECT_THROW(solve_analytic(tail), invalid_input);
+}
+
+}  // namespace

@@ -104,6 +104,7 @@ struct LaunchArgs {
     std::string v0, angle, k, vterm, ball, mass, diameter, cd, rho, g = "9.81";
     std::string altitude, temperature, pressure, humidity;  // air, instead of --rho
     std::string height;                                     // launch height above the landing level
+    std::string wind;                                       // horizontal wind, + tailwind
     std::string model = "analytic", step = "0.001";
 };
 
@@ -150,6 +151,7 @@ void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need
     app->add_option("--cd", a.cd, "drag coefficient c_d (> 0)");
     app->add_option("--rho", a.rho, "air density rho, kg/m^3 (> 0, default 1.225): k = rho c_d (pi d^2/4) / (2 m g)");
     add_air_options(app, a);
+    app->add_option("--wind", a.wind, "horizontal wind, m/s (positive: tailwind; exact and rk4)");
     app->add_option("--height", a.height, "launch height above the landing level, m (negative: landing above; exact, rk4, parabolic)");
     app->add_option("--g", a.g, "gravity g, m/s^2 (0 < g <= 1e4, default 9.81)");
     if (with_model) {
@@ -181,6 +183,7 @@ ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_requir
     p.launch.angle_deg = a.angle.empty() ? 45.0 : parse_number("--angle", a.angle, "a number in (0, 90] (degrees)");
     p.launch.g = parse_number("--g", a.g, "a finite number in (0, 1e4] (m/s^2)");
     if (!a.height.empty()) p.launch.height = parse_quantity("--height", a.height, "a finite number in [-1e6, 1e6] (m)", "length");
+    if (!a.wind.empty()) p.launch.wind = parse_quantity("--wind", a.wind, "a finite number in [-1000, 1000] (m/s)", "speed");
     std::vector<std::string> given;
     if (!a.k.empty()) given.push_back("--k");
     if (!a.vterm.empty()) given.push_back("--vterm");
@@ -295,7 +298,7 @@ std::optional<double> value_of(const midair::Characteristics& c, int i) {
 }
 
 json input_json(const midair::Launch& l) {
-    return json{{"v0", l.v0}, {"angle", l.angle_deg}, {"k", l.k}, {"g", l.g}, {"height", l.height}};
+    return json{{"v0", l.v0}, {"angle", l.angle_deg}, {"k", l.k}, {"g", l.g}, {"height", l.height}, {"wind", l.wind}};
 }
 
 json characteristics_json(const midair::Characteristics& c) {

@@ -11,7 +11,10 @@
 // evaluates x, y and t together. The impact angle solves y(theta_d) = 0 by bracketed
 // Newton iteration (Boost.Math), with dy/dtheta = -V^2 tan(theta)/g, integrating only
 // between successive iterates; the asymptote is x(-90 deg), by tanh-sinh quadrature.
-// The vertical throw (theta0 = 90) and k = 0 have closed forms, used there.
+// The vertical throw (theta0 = 90) and k = 0 have closed forms, used there (with a launch
+// height too). With wind (Launch::wind != 0) formula (2) does not hold; the exact model
+// then integrates the Cartesian equations with Boost.Odeint's Dormand-Prince 5(4) at
+// tolerance 1e-14 and locates apex and impact on its dense output (no asymptote).
 //
 // Accuracy: relative error below 1e-10 on L, x_a, H, T, t_a, theta_d and below 1e-8 on
 // x_as against a 30-digit mpmath solution (tests/data/exact_reference.csv), over the

@@ -24,6 +24,11 @@ struct Launch {
     /// models take any height whose landing level lies below the apex. Heights are
     /// measured from the landing level: max_height is the apex's height above it.
     double height = 0;
+    /// Constant horizontal wind, m/s (positive: tailwind, along +x). Drag acts on the
+    /// velocity relative to the air. Supported by the exact and rk4 models (with wind there
+    /// is no vertical asymptote); the analytic model refuses it; without drag (parabolic,
+    /// k = 0) wind has no effect.
+    double wind = 0;
 };
 
 /// Throws midair::invalid_input naming the first parameter outside the domain.
