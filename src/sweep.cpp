@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <thread>
 #include <vector>
 
@@ -19,9 +20,12 @@ double Axis::at(int i) const {
 void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std::span<const SweepPoint>)>& sink) {
     for (const Axis* a : {&spec.v0, &spec.angle, &spec.k})
         if (a->count < 1) throw invalid_input("count", std::to_string(a->count), "an integer >= 1");
+    // Every constraint of the domain and of the models (k v0^2 <= 1e8, the rk4 step's
+    // g k v0 step <= 0.1) is monotone in each axis, so solving at the eight corners
+    // validates the whole grid before any work: the sink sees all points or none.
     for (double v : {spec.v0.start, spec.v0.stop})
         for (double a : {spec.angle.start, spec.angle.stop})
-            for (double k : {spec.k.start, spec.k.stop}) validate({v, a, k, spec.g});
+            for (double k : {spec.k.start, spec.k.stop}) solve({v, a, k, spec.g}, spec.model, spec.options);
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t n = spec.size(), nA = spec.angle.count, nK = spec.k.count;
     const std::size_t block = 8192;
@@ -35,11 +39,23 @@ void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std
                 buf[j] = {l, solve(l, spec.model, spec.options)};
             }
         };
+        // an exception in a worker (none is expected after the corner check) is carried to
+        // this thread and rethrown after the join, never left to terminate the program
+        std::vector<std::exception_ptr> errors(threads);
+        auto guarded = [&](unsigned t, std::size_t lo, std::size_t hi) {
+            try {
+                work(lo, hi);
+            } catch (...) {
+                errors[t] = std::current_exception();
+            }
+        };
         std::vector<std::jthread> pool;
         const std::size_t per = (m + threads - 1) / threads;
-        for (unsigned t = 1; t < threads && t * per < m; ++t) pool.emplace_back(work, t * per, std::min(m, (t + 1) * per));
-        work(0, std::min(m, per));
+        for (unsigned t = 1; t < threads && t * per < m; ++t) pool.emplace_back(guarded, t, t * per, std::min(m, (t + 1) * per));
+        guarded(0, 0, std::min(m, per));
         pool.clear();  // join
+        for (const auto& e : errors)
+            if (e) std::rethrow_exception(e);
         if (!sink(std::span<const SweepPoint>(buf.data(), m))) return;
     }
 }

@@ -314,6 +314,7 @@ TEST(Cli, SweepContourNomogram) {
     expect_usage_error("sweep --v0 50 --angle 1:89 --k 0.001", "--angle", "start:stop:count");
     expect_usage_error("sweep --v0 50 --angle 1:95:10 --k 0.001", "--angle", "95");
     expect_usage_error("sweep --v0 50 --angle 10 --k 0:1:5:log", "--k", "log");
+    expect_usage_error("sweep --v0 1e4 --angle 1:89:1000 --k 0.022 --model rk4", "--step", "unstable");
     RunResult c = run("contour --range 130 --v0 50 --angle 10:80:8");
     ASSERT_EQ(c.status, 0) << c.err;
     EXPECT_EQ(c.out.substr(0, 14), "angle,k,vterm\n");

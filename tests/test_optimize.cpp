@@ -162,6 +162,14 @@ TEST(Sweep, StopsWhenTheSinkSaysSoAndValidatesCorners) {
     EXPECT_EQ(seen, 8192u);  // one block
     s.k.stop = 1e9;          // k v0^2 beyond the domain at a corner
     EXPECT_THROW(sweep(s, 2, [](auto) { return true; }), invalid_input);
+    // a model's own limit (rk4 unstable at 1 ms for a shuttlecock at 1e4 m/s) is found at
+    // the corners too, before the sink sees anything and never inside a worker thread
+    s.v0 = {1e4, 1e4, 1, false};
+    s.k = {0.022, 0.022, 1, false};
+    s.model = Model::rk4;
+    bool called = false;
+    EXPECT_THROW(sweep(s, 2, [&](auto) { return called = true; }), invalid_input);
+    EXPECT_FALSE(called);
 }
 
 }  // namespace

@@ -761,9 +761,10 @@ int run_sweep(const midair::SweepSpec& spec, const std::string& format, unsigned
     std::string head = js ? "{\"columns\":[\"v0\",\"angle\",\"k\",\"range\",\"apex_x\",\"max_height\",\"flight_time\",\"ascent_time\","
                             "\"impact_angle\",\"asymptote_x\"],\"model\":\"" + std::string(midair::to_string(spec.model)) + "\",\"rows\":[\n"
                           : "v0,angle,k,range,apex_x,max_height,flight_time,ascent_time,impact_angle,asymptote_x\n";
-    std::fwrite(head.data(), 1, head.size(), stdout);
+    // the header goes out with the first block: sweep() validates the grid before that, so
+    // an invalid grid leaves stdout empty (the error is reported by main)
     midair::sweep(spec, threads, [&](std::span<const midair::SweepPoint> block) {
-        std::string out;
+        std::string out = done == 0 ? head : "";
         out.reserve(block.size() * 160);
         for (const auto& pt : block) {
             if (js) {
@@ -1188,13 +1189,6 @@ int main(int argc, char** argv) {
             double th = parse_number("--threads", threads_text, "a whole number in [0, 256]");
             if (!(th >= 0 && th <= 256 && th == std::floor(th)))
                 throw UsageError{fmt::format("--threads = {}: must be a whole number in [0, 256]", threads_text)};
-            try {
-                for (double v : {spec.v0.start, spec.v0.stop})
-                    for (double a : {spec.angle.start, spec.angle.stop})
-                        for (double k : {spec.k.start, spec.k.stop}) midair::validate({v, a, k, spec.g});
-            } catch (const midair::invalid_input& e) {
-                throw UsageError{fmt::format("--{} = {}: must be {}", e.parameter(), e.value(), e.valid_range())};
-            }
             return run_sweep(spec, format_sweep, unsigned(th));
         } else if (contour->parsed()) {
             sub_name = "midair contour";

@@ -36,8 +36,8 @@ struct SweepPoint {
 /// Evaluates every grid point in the order v0 (outermost), angle, k (innermost), on
 /// `threads` threads (0: all hardware threads), in blocks; sink receives each block in
 /// order and returns false to stop early (the points already delivered stay delivered).
-/// Throws invalid_input before any work when a corner of the grid is outside the domain
-/// (the domain is a box with k v0^2 <= 1e8, so the corners decide).
+/// Throws invalid_input before any work when a corner of the grid is outside the domain or
+/// the model's limits (all are monotone along each axis, so the corners decide).
 void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std::span<const SweepPoint>)>& sink);
 
 }  // namespace midair
