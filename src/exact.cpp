@@ -117,8 +117,10 @@ struct Flight {
 /// With wind, V(theta) of (2) no longer holds (drag acts on the air-relative velocity);
 /// the exact model then integrates the equations of motion in Cartesian form with Boost's
 /// Dormand-Prince 5(4) at relative and absolute tolerance 1e-14 and locates the apex
-/// (vy = 0) and the impact (y = 0) on its dense output by TOMS 748. No asymptote.
-Characteristics exact_with_wind(const Launch& l) {
+/// (vy = 0) and the impact (y = 0) on its dense output by TOMS 748. No asymptote (it is
+/// added by the caller for a launch at or below the horizon in still air, which is also
+/// integrated here: then the apex is the launch point).
+Characteristics exact_cartesian(const Launch& l) {
     namespace odeint = boost::numeric::odeint;
     using S = std::array<double, 4>;  // x, y, vx, vy
     const double g = l.g, k = l.k, w = l.wind;
@@ -170,8 +172,19 @@ Characteristics exact_with_wind(const Launch& l) {
 
 ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     validate(launch);
-    if (launch.wind != 0 && launch.k > 0) {
-        result_ = exact_with_wind(launch);
+    if (launch.k > 0 && (launch.wind != 0 || launch.angle_deg <= 0)) {
+        result_ = exact_cartesian(launch);
+        if (launch.wind == 0) {
+            // level or downward, still air: (2) holds with the signed theta0, and the
+            // asymptote is x_d + (1/g) int V^2 over psi = 90 deg + theta in [0, psi_d]
+            const auto [s0, c0] = detail::sincos_deg(launch.angle_deg);
+            const double p = launch.k * launch.v0 * launch.v0, W2 = launch.v0 * launch.v0 * c0 * c0;
+            const Flight F{launch.v0, launch.g, s0, c0, s0 / c0, p, 1 + p * (s0 + c0 * c0 * std::atanh(s0))};
+            static thread_local boost::math::quadrature::tanh_sinh<double> ts0;
+            auto xas_f = [&](double psi) { return W2 / F.den_down_sc(std::cos(psi), std::sin(psi)); };
+            const double psid = (90 + result_.impact_angle) * (pi / 180);
+            result_.asymptote_x = c0 == 0 ? 0.0 : result_.range + ts0.integrate(xas_f, 0.0, psid, 1e-13) / launch.g;
+        }
         return;
     }
     Characteristics& r = result_;
@@ -191,10 +204,11 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
         // launch height: the descent from rest through D = rise + h0 takes
         // t = acosh(exp(g k D)) / (g sqrt k) under quadratic drag (asinh(sqrt p) when h0 = 0).
         if (k == 0) {
-            const double vx = V0 * c0, vy = V0 * s0, rise = vy * vy / (2 * g);
+            const double vx = V0 * c0, vy = V0 * s0, vup = std::max(vy, 0.0);  // downward: apex at launch
+            const double rise = vup * vup / (2 * g);
             check_drop(rise);
             const double vd = std::sqrt(vy * vy + 2 * g * h0);  // vertical speed at impact
-            r.ascent_time = vy / g;
+            r.ascent_time = vup / g;
             r.flight_time = (vy + vd) / g;
             r.apex_x = vx * r.ascent_time;
             r.range = vx * r.flight_time;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -16,8 +17,9 @@ Characteristics solve_parabolic(const Launch& launch) {
     const double V02g = launch.v0 * launch.v0 / launch.g;
     Characteristics r;
     r.model = Model::parabolic;
-    r.apex_x = V02g * s0 * c0;
-    r.ascent_time = launch.v0 * s0 / launch.g;
+    const double s0up = std::max(s0, 0.0);  // thrown downward: the apex is the launch point
+    r.apex_x = V02g * s0up * c0;
+    r.ascent_time = launch.v0 * s0up / launch.g;
     if (launch.height == 0) {
         r.range = 2 * V02g * s0 * c0;
         r.max_height = V02g * s0 * s0 / 2;
@@ -25,7 +27,7 @@ Characteristics solve_parabolic(const Launch& launch) {
         r.impact_angle = -launch.angle_deg;
         return r;
     }
-    const double vx = launch.v0 * c0, vy = launch.v0 * s0, g = launch.g, rise = vy * vy / (2 * g);
+    const double vx = launch.v0 * c0, vy = launch.v0 * s0, g = launch.g, rise = s0up * vy * launch.v0 / (2 * g);
     if (!(rise + launch.height > 0))
         throw invalid_input("height", format_value(launch.height),
                             fmt::format("above {:.10g} m: the landing level must lie below the apex", -rise));

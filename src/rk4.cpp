@@ -87,7 +87,8 @@ Characteristics solve_rk4(const Launch& launch, double h) {
     r.model = Model::rk4;
     Y s = initial(launch);
     double t = 0;
-    bool apex = false;
+    bool apex = s[3] <= 0;  // level or downward from a height: the launch point is the apex
+    if (apex) r.ascent_time = 0, r.apex_x = 0, r.max_height = launch.height;
     // generous cap on the number of steps: 1e8 (the flight time of the domain's slowest
     // launches is far below 1e5 s at the finest allowed steps of interest)
     for (long n = 0; n < 100000000; ++n) {

@@ -66,6 +66,13 @@ void expect_usage_error(const std::string& args, const std::string& option, cons
 
 const std::string ok = "--v0 55 --angle 45 ";
 
+/// runs `args --format json`, expects success and returns the parsed output ({} on failure)
+nlohmann::json json_run(const std::string& args) {
+    RunResult r = run(args + " --format json");
+    EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+    return nlohmann::json::parse(r.out.empty() ? "{}" : r.out);
+}
+
 TEST(Cli, OutOfDomain) {
     expect_usage_error("solve --v0 -5 --angle 45 --k 0.001", "--v0", "-5");
     expect_usage_error("solve --v0 0 --angle 45 --k 0.001", "--v0", "(0, 1e6]");
@@ -237,6 +244,53 @@ TEST(Cli, Height) {
     EXPECT_EQ(wj["input"]["wind"], -3.0);
     expect_usage_error("solve --v0 40 --angle 30 --ball baseball --wind 2", "--wind", "analytic");
     expect_usage_error("solve --v0 40 --angle 30 --ball baseball --wind 2000 --model exact", "--wind", "[-1000, 1000]");
+}
+
+// --landing-height is the landing level above the launcher's ground: --height 1
+// --landing-height 3 is the launch 2 m below the landing level.
+TEST(Cli, LandingHeightAndDownwardAngles) {
+    auto json_of = [](const std::string& args) { return json_run("solve " + args + " --model exact"); };
+    auto a = json_of("--v0 30 --angle 40 --k 0.002 --height 1 --landing-height 3");
+    auto b = json_of("--v0 30 --angle 40 --k 0.002 --height -2");
+    EXPECT_EQ(a["range"], b["range"]);
+    EXPECT_EQ(a["input"]["height"], -2.0);
+    auto c = json_of("--v0 30 --angle -20 --k 0.002 --height 25");
+    EXPECT_EQ(c["apex_x"], 0.0);
+    EXPECT_EQ(c["max_height"], 25.0);
+    EXPECT_GT(c["asymptote_x"].get<double>(), c["range"].get<double>());
+    expect_usage_error("solve --v0 30 --angle 40 --k 0.002 --landing-height 2", "--landing-height", "analytic");
+    expect_usage_error("solve --v0 30 --angle 40 --k 0.002 --landing-height 500 --model exact", "--landing-height", "below the apex");
+    expect_usage_error("solve --v0 30 --angle 40 --k 0.002 --landing-height x --model exact", "--landing-height", "'x'");
+    expect_usage_error("solve --v0 30 --angle -20 --k 0.002 --model exact", "--angle", "[-90, 0] with a launch height > 0");
+    expect_usage_error("solve --v0 30 --angle -91 --k 0.002 --height 5 --model exact", "--angle", "-91");
+}
+
+// --units imperial: bare values are read in mph/ft/oz/F/inHg and lengths and speeds are
+// printed in ft and mph; converted back, the numbers equal the SI run to rounding (1e-13:
+// a few ulps for the two conversions of each value).
+TEST(Cli, ImperialUnitsChangeNothingButUnits) {
+    auto json_of = json_run;
+    auto us = json_of("solve --v0 90 --angle 30 --mass 5.125 --diameter 0.24166666666666667 --cd 0.35 --height 3 --wind -5 --model exact --units imperial");
+    auto si = json_of("solve --v0 40.2336 --angle 30 --mass 0.145291306015625 --diameter 0.07366 --cd 0.35 --height 0.9144 --wind -2.2352 --model exact");
+    EXPECT_EQ(us["units"]["length"], "ft");
+    EXPECT_EQ(si["units"]["length"], "m");
+    for (const char* key : {"range", "apex_x", "max_height"})
+        EXPECT_NEAR(us[key].get<double>() * 0.3048 / si[key].get<double>(), 1.0, 1e-13) << key;
+    for (const char* key : {"flight_time", "ascent_time", "impact_angle"})
+        EXPECT_NEAR(us[key].get<double>() / si[key].get<double>(), 1.0, 1e-13) << key;
+    EXPECT_NEAR(us["input"]["v0"].get<double>(), 90, 1e-12);
+    auto oi = json_of("optimal --v0 90 --ball baseball --units imperial"), os = json_of("optimal --v0 40.2336 --ball baseball");
+    EXPECT_NEAR(oi["range"].get<double>() * 0.3048 / os["range"].get<double>(), 1.0, 1e-13);
+    auto ai = json_of("angles --range 200 --v0 90 --ball baseball --units imperial"), as = json_of("angles --range 60.96 --v0 40.2336 --ball baseball");
+    EXPECT_NEAR(ai["angles"][0].get<double>() / as["angles"][0].get<double>(), 1.0, 1e-9);
+    auto ti = json_of("trajectory --v0 90 --angle 30 --ball baseball --model exact --points 5 --units imperial");
+    auto ts = json_of("trajectory --v0 40.2336 --angle 30 --ball baseball --model exact --points 5");
+    EXPECT_NEAR(ti["points"][2][1].get<double>() * 0.3048 / ts["points"][2][1].get<double>(), 1.0, 1e-12);  // x
+    EXPECT_NEAR(ti["points"][2][3].get<double>() * 0.3048 / ts["points"][2][3].get<double>(), 1.0, 1e-12);  // vx, ft/s
+    RunResult text = run("solve --v0 90 --angle 30 --ball baseball --units imperial");
+    EXPECT_NE(text.out.find(" ft\n"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("90 mph"), std::string::npos) << text.out;
+    expect_usage_error("solve --v0 90 --angle 30 --ball baseball --units metric", "--units", "imperial");
 }
 
 TEST(Cli, Air) {

@@ -55,6 +55,44 @@ TEST(Height, Refusals) {
     EXPECT_NEAR(pts.back().y, 0, 1e-9);
 }
 
+// Level and downward launches from a height (theta0 in [-90, 0]): the exact model
+// integrates the Cartesian equations (Dormand-Prince at 1e-14) and adds the asymptote by a
+// theta-quadrature of (2) with the signed theta0; rk4 at 0.1 ms (truncation ~1e-14) is the
+// independent reference, to the 1e-9. The apex is the launch point.
+TEST(Height, BelowTheHorizon) {
+    for (double angle : {0.0, -10.0, -45.0, -89.0, -90.0}) {
+        for (double h0 : {2.0, 30.0}) {
+            Launch l{30, angle, 0.002, 9.81, h0};
+            auto ec = solve_exact(l), rc = solve_rk4(l, 1e-4);
+            EXPECT_EQ(ec.apex_x, 0.0);
+            EXPECT_EQ(ec.ascent_time, 0.0);
+            EXPECT_EQ(ec.max_height, h0);
+            auto e = test::values(ec), r = test::values(rc);
+            for (int i : {0, 3, 5, 6}) {  // L, T, theta_d, x_as (0 where both are 0: straight down)
+                if (*r[i] == 0) EXPECT_EQ(*e[i], 0.0) << test::names[i];
+                else EXPECT_NEAR(*e[i] / *r[i], 1.0, 1e-9) << test::names[i] << " angle=" << angle << " h0=" << h0;
+            }
+        }
+    }
+    // no drag: the parabola thrown downward, closed form (t = (vy + sqrt(vy^2 + 2 g h0)) / g)
+    Launch l{30, -10, 0, 9.81, 20};
+    auto pc = solve_parabolic(l), ec = solve_exact(l);
+    const double vy = 30 * std::sin(-10 * M_PI / 180), T = (vy + std::sqrt(vy * vy + 2 * 9.81 * 20)) / 9.81;
+    EXPECT_NEAR(pc.flight_time / T, 1.0, 1e-15);
+    EXPECT_NEAR(ec.range / (30 * std::cos(10 * M_PI / 180) * T), 1.0, 1e-15);
+    EXPECT_EQ(pc.max_height, 20.0);
+    EXPECT_EQ(ec.ascent_time, 0.0);
+    // downward needs a height: the angle is what is refused
+    for (auto bad : {Launch{30, -10, 0.002, 9.81, 0}, Launch{30, 0, 0.002, 9.81, -1}, Launch{30, -90.5, 0.002, 9.81, 5}}) {
+        try {
+            solve_exact(bad);
+            ADD_FAILURE() << bad.angle_deg;
+        } catch (const invalid_input& ex) {
+            EXPECT_EQ(ex.parameter(), "angle");
+        }
+    }
+}
+
 }  // namespace
 
 namespace {

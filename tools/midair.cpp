@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@
 namespace {
 
 using json = nlohmann::ordered_json;
+
+/// The options that gave the launch height of this run (for errors found by a model).
+std::string height_option_given = "--height";
 
 /// A usage error: reported as one line, exit status 2.
 struct UsageError {
@@ -72,6 +76,32 @@ const std::vector<Unit>& units_of(const std::string& dimension) {
     return none;
 }
 
+/// The unit system of a run (--units): si (default) or imperial. With imperial, a value
+/// given without a suffix is read in the imperial unit of its dimension (mph, ft, oz, F,
+/// inHg), and lengths and speeds are printed in ft and mph (velocity components of a
+/// trajectory in ft/s). Times stay in s, angles in degrees, and the model constants k
+/// (s^2/m^2) and g (m/s^2) in SI: they are the paper's parameters.
+struct UnitSystem {
+    bool imperial = false;
+    double len(double m) const { return imperial ? m / 0.3048 : m; }
+    double spd(double v) const { return imperial ? v / 0.44704 : v; }
+    double vel(double v) const { return imperial ? v / 0.3048 : v; }
+    const char* L() const { return imperial ? "ft" : "m"; }
+    const char* S() const { return imperial ? "mph" : "m/s"; }
+    const char* V() const { return imperial ? "ft/s" : "m/s"; }
+    /// the unit a value without a suffix is in
+    const char* default_unit(const std::string& dimension) const {
+        if (!imperial) return nullptr;
+        if (dimension == "speed") return "mph";
+        if (dimension == "length") return "ft";
+        if (dimension == "mass") return "oz";
+        if (dimension == "temperature") return "F";
+        if (dimension == "pressure") return "inHg";
+        return nullptr;
+    }
+};
+UnitSystem units;
+
 /// A number with an optional unit suffix of the given dimension, converted to SI.
 double parse_quantity(const std::string& option, const std::string& text, const std::string& range, const std::string& dimension) {
     double v = 0;
@@ -82,7 +112,10 @@ double parse_quantity(const std::string& option, const std::string& text, const 
         throw UsageError{fmt::format("{} = '{}': not a number; must be {}", option, text, range)};
     std::string suffix(ptr, e);
     while (!suffix.empty() && suffix.front() == ' ') suffix.erase(suffix.begin());
-    if (suffix.empty()) return v;
+    if (suffix.empty()) {
+        if (const char* d = units.default_unit(dimension)) suffix = d;
+        else return v;
+    }
     std::string list;
     for (const auto& u : units_of(dimension)) {
         if (suffix == u.name) return u.factor * v + u.offset;
@@ -103,7 +136,8 @@ double parse_range(const std::string& text) {
 struct LaunchArgs {
     std::string v0, angle, k, vterm, ball, mass, diameter, cd, rho, g = "9.81";
     std::string altitude, temperature, pressure, humidity;  // air, instead of --rho
-    std::string height;                                     // launch height above the landing level
+    std::string height;                                     // launch height above the ground (0 by default)
+    std::string landing_height;                             // landing level above the same ground
     std::string wind;                                       // horizontal wind, + tailwind
     std::string model = "analytic", step = "0.001";
 };
@@ -140,7 +174,7 @@ void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need
     auto* v0 = app->add_option("--v0", a.v0, "launch speed V0, m/s (0 < V0 <= 1e6)");
     if (need != Need::optional) v0->required();
     if (need != Need::v0_only) {
-        auto* an = app->add_option("--angle", a.angle, "launch angle theta0, degrees (0 < theta0 <= 90)");
+        auto* an = app->add_option("--angle", a.angle, "launch angle theta0, degrees (0 < theta0 <= 90; down to -90 with --height > 0)");
         if (need == Need::both) an->required();
     }
     app->add_option("--k", a.k, "drag constant k = 1/V_term^2, s^2/m^2 (k >= 0)");
@@ -152,7 +186,9 @@ void add_launch_options(CLI::App* app, LaunchArgs& a, bool with_model, Need need
     app->add_option("--rho", a.rho, "air density rho, kg/m^3 (> 0, default 1.225): k = rho c_d (pi d^2/4) / (2 m g)");
     add_air_options(app, a);
     app->add_option("--wind", a.wind, "horizontal wind, m/s (positive: tailwind; exact and rk4)");
-    app->add_option("--height", a.height, "launch height above the landing level, m (negative: landing above; exact, rk4, parabolic)");
+    app->add_option("--height", a.height, "launch height above the ground, m (exact, rk4, parabolic; default 0)");
+    app->add_option("--landing-height", a.landing_height,
+                    "height of the landing level above the same ground, m (default 0; may be above or below the launch point)");
     app->add_option("--g", a.g, "gravity g, m/s^2 (0 < g <= 1e4, default 9.81)");
     if (with_model) {
         app->add_option("--model", a.model, "analytic (default) | exact | rk4 | parabolic");
@@ -164,6 +200,7 @@ struct ParsedLaunch {
     midair::Launch launch;
     std::optional<double> diameter;  // of a physical ball: for the Reynolds number
     double nu = 0;                   // kinematic viscosity of its air, m^2/s
+    std::string height_option = "--height";  // which options gave the launch height
     std::string drag_option;  // which option gave k ("--k", "--vterm", "--ball", "--mass")
     std::string drag_note;    // for text output
     midair::Model model = midair::Model::analytic;
@@ -172,6 +209,7 @@ struct ParsedLaunch {
 
 std::string option_of(const std::string& parameter, const ParsedLaunch& p) {
     if (parameter == "k") return p.drag_option;
+    if (parameter == "height") return p.height_option;
     return "--" + parameter;
 }
 
@@ -180,9 +218,19 @@ std::string option_of(const std::string& parameter, const ParsedLaunch& p) {
 ParsedLaunch parse_launch(const LaunchArgs& a, bool with_model, bool drag_required = true) {
     ParsedLaunch p;
     p.launch.v0 = a.v0.empty() ? 1.0 : parse_quantity("--v0", a.v0, "a finite number in (0, 1e6] (m/s)", "speed");
-    p.launch.angle_deg = a.angle.empty() ? 45.0 : parse_number("--angle", a.angle, "a number in (0, 90] (degrees)");
+    p.launch.angle_deg = a.angle.empty() ? 45.0 : parse_number("--angle", a.angle, "a number in (0, 90] (degrees), or in [-90, 0] with a launch height > 0");
     p.launch.g = parse_number("--g", a.g, "a finite number in (0, 1e4] (m/s^2)");
     if (!a.height.empty()) p.launch.height = parse_quantity("--height", a.height, "a finite number in [-1e6, 1e6] (m)", "length");
+    if (!a.landing_height.empty()) {
+        // the library takes the launch height above the landing level: heights in the
+        // output are measured from the landing level (max_height is the apex above it)
+        const double land = parse_quantity("--landing-height", a.landing_height, "a finite number in [-1e6, 1e6] (m)", "length");
+        if (!(std::fabs(land) <= 1e6))
+            throw UsageError{fmt::format("--landing-height = {}: must be a finite number in [-1e6, 1e6] (m)", a.landing_height)};
+        p.launch.height -= land;
+        p.height_option = a.height.empty() ? "--landing-height (as the launch height above it)" : "--height minus --landing-height";
+        height_option_given = p.height_option;
+    }
     if (!a.wind.empty()) p.launch.wind = parse_quantity("--wind", a.wind, "a finite number in [-1000, 1000] (m/s)", "speed");
     std::vector<std::string> given;
     if (!a.k.empty()) given.push_back("--k");
@@ -297,15 +345,29 @@ std::optional<double> value_of(const midair::Characteristics& c, int i) {
     }
 }
 
+/// quantity i of c in the output units (lengths in ft with --units imperial)
+std::optional<double> shown(const midair::Characteristics& c, int i) {
+    auto v = value_of(c, i);
+    if (v && (i <= 2 || i == 6)) v = units.len(*v);
+    return v;
+}
+const char* unit_of(int i) { return (i <= 2 || i == 6) ? units.L() : quantities[i].unit; }
+
+/// the "units" member of JSON output: what the numbers are in
+json units_json() {
+    return json{{"system", units.imperial ? "imperial" : "si"}, {"length", units.L()}, {"speed", units.S()}, {"time", "s"},
+                {"angle", "deg"}, {"k", "s^2/m^2"}, {"g", "m/s^2"}};
+}
+
 json input_json(const midair::Launch& l) {
-    return json{{"v0", l.v0}, {"angle", l.angle_deg}, {"k", l.k}, {"g", l.g}, {"height", l.height}, {"wind", l.wind}};
+    return json{{"v0", units.spd(l.v0)}, {"angle", l.angle_deg}, {"k", l.k}, {"g", l.g}, {"height", units.len(l.height)}, {"wind", units.spd(l.wind)}};
 }
 
 json characteristics_json(const midair::Characteristics& c) {
     json j;
     j["model"] = std::string(midair::to_string(c.model));
     for (int i = 0; i < 7; ++i) {
-        auto v = value_of(c, i);
+        auto v = shown(c, i);
         j[quantities[i].key] = v ? json(*v) : json(nullptr);
     }
     return j;
@@ -314,7 +376,11 @@ json characteristics_json(const midair::Characteristics& c) {
 std::string input_line(const ParsedLaunch& p) {
     const auto& l = p.launch;
     std::string note = p.drag_note.empty() ? "" : " (" + p.drag_note + ")";
-    return fmt::format("v0 = {} m/s, angle = {} deg, k = {:.6g} s^2/m^2{}, g = {} m/s^2", l.v0, l.angle_deg, l.k, note, l.g);
+    std::string where;
+    if (l.height != 0) where += fmt::format(", launch {:.6g} {} above the landing level", units.len(l.height), units.L());
+    if (l.wind != 0) where += fmt::format(", wind {:+.6g} {}", units.spd(l.wind), units.S());
+    return fmt::format("v0 = {:.6g} {}, angle = {} deg, k = {:.6g} s^2/m^2{}, g = {} m/s^2{}", units.spd(l.v0), units.S(), l.angle_deg, l.k, note,
+                       l.g, where);
 }
 
 std::string model_description(midair::Model m) {
@@ -364,15 +430,16 @@ std::string run_solve(const ParsedLaunch& p, const std::string& format, bool che
     if (format == "json") {
         json j = characteristics_json(c);
         j["input"] = input_json(p.launch);
+        j["units"] = units_json();
         j["warnings"] = warnings;
         return j.dump(2) + "\n";
     }
     for (const auto& s : warnings) std::fprintf(stderr, "midair solve: warning: %s\n", s.c_str());
     std::string out = fmt::format("model: {}\ninput: {}\n\n", model_description(p.model), input_line(p));
     for (int i = 0; i < 7; ++i) {
-        auto v = value_of(c, i);
+        auto v = shown(c, i);
         out += fmt::format("  {:<16}{:<9}{:>14} {}\n", quantities[i].name, quantities[i].symbol,
-                           v ? fmt_num(*v) : "none", v ? quantities[i].unit : "(no drag)");
+                           v ? fmt_num(*v) : "none", v ? unit_of(i) : (p.launch.k == 0 ? "(no drag)" : "(none with wind)"));
     }
     return out;
 }
@@ -387,7 +454,7 @@ std::string run_compare(const ParsedLaunch& p, const std::string& format) {
         else if (va && ve && *va == *ve) err[i] = 0.0;
     }
     if (format == "json") {
-        json j{{"input", input_json(p.launch)}, {"analytic", characteristics_json(a)}, {"exact", characteristics_json(e)}};
+        json j{{"input", input_json(p.launch)}, {"units", units_json()}, {"analytic", characteristics_json(a)}, {"exact", characteristics_json(e)}};
         json ej;
         for (int i = 0; i < 7; ++i) ej[quantities[i].key] = err[i] ? json(*err[i]) : json(nullptr);
         j["error_percent"] = ej;
@@ -396,8 +463,8 @@ std::string run_compare(const ParsedLaunch& p, const std::string& format) {
     std::string out = fmt::format("input: {}\nerror = (analytic - exact) / |exact|\n\n", input_line(p));
     out += fmt::format("  {:<16}{:<9}{:<5}{:>14}{:>14}{:>11}\n", "quantity", "", "unit", "analytic", "exact", "error %");
     for (int i = 0; i < 7; ++i) {
-        auto va = value_of(a, i), ve = value_of(e, i);
-        out += fmt::format("  {:<16}{:<9}{:<5}{:>14}{:>14}{:>11}\n", quantities[i].name, quantities[i].symbol, quantities[i].unit,
+        auto va = shown(a, i), ve = shown(e, i);
+        out += fmt::format("  {:<16}{:<9}{:<5}{:>14}{:>14}{:>11}\n", quantities[i].name, quantities[i].symbol, unit_of(i),
                            va ? fmt_num(*va) : "none", ve ? fmt_num(*ve) : "none",
                            err[i] ? fmt::format("{:+.3f}", *err[i]) : "-");
     }
@@ -417,7 +484,8 @@ std::string run_trajectory(const ParsedLaunch& p, const std::string& format, int
         double end = by_x ? c.range : c.flight_time;
         for (int i = 0; i < points; ++i) {
             double s = end * i / (points - 1);
-            rows.push_back({s, by_x ? al.height_at_x(s) : al.height_at_t(s)});
+            double y = units.len(by_x ? al.height_at_x(s) : al.height_at_t(s));
+            rows.push_back({by_x ? units.len(s) : s, y});
         }
     } else {
         columns = {"t", "x", "y", "vx", "vy"};
@@ -430,18 +498,19 @@ std::string run_trajectory(const ParsedLaunch& p, const std::string& format, int
             formula = fmt::format("rk4: classical Runge-Kutta, step {} s", p.options.rk4_step);
         } else {
             auto c = midair::solve_parabolic(p.launch);
-            double vx = c.apex_x / c.ascent_time, vy = c.ascent_time * p.launch.g;  // V0 cos, V0 sin
+            const double rad = std::numbers::pi / 180;
+            double vx = p.launch.v0 * std::cos(p.launch.angle_deg * rad), vy = p.launch.v0 * std::sin(p.launch.angle_deg * rad);
             for (int i = 0; i < points; ++i) {
                 double t = c.flight_time * i / (points - 1);
                 st.push_back({t, vx * t, p.launch.height + vy * t - p.launch.g * t * t / 2, vx, vy - p.launch.g * t});
             }
             formula = "parabolic: no drag";
         }
-        for (const auto& s : st) rows.push_back({s.t, s.x, s.y, s.vx, s.vy});
+        for (const auto& s : st) rows.push_back({s.t, units.len(s.x), units.len(s.y), units.vel(s.vx), units.vel(s.vy)});
     }
     if (format == "json") {
         json j{{"model", std::string(midair::to_string(p.model))}, {"curve", formula}, {"input", input_json(p.launch)},
-               {"columns", columns}, {"points", rows}};
+               {"units", units_json()}, {"columns", columns}, {"points", rows}};
         return j.dump() + "\n";
     }
     std::string out;
@@ -635,31 +704,36 @@ struct Unreachable {
 std::string run_optimal(const ParsedLaunch& p, const std::string& format) {
     auto o = midair::optimal_angle(p.launch, p.model, p.options);
     if (format == "json") {
-        json j{{"model", std::string(midair::to_string(p.model))}, {"angle", o.angle}, {"range", o.range},
-               {"input", {{"v0", p.launch.v0}, {"k", p.launch.k}, {"g", p.launch.g}}}};
+        json j{{"model", std::string(midair::to_string(p.model))}, {"angle", o.angle}, {"range", units.len(o.range)},
+               {"input", {{"v0", units.spd(p.launch.v0)}, {"k", p.launch.k}, {"g", p.launch.g}, {"height", units.len(p.launch.height)}}},
+               {"units", units_json()}};
         return j.dump(2) + "\n";
     }
-    return fmt::format("model: {}\ninput: v0 = {} m/s, k = {:.6g} s^2/m^2, g = {} m/s^2\n\n"
-                       "  optimal angle   theta_opt {:>14.9f} deg\n  maximum range   L_max     {:>14.9f} m\n",
-                       model_description(p.model), p.launch.v0, p.launch.k, p.launch.g, o.angle, o.range);
+    return fmt::format("model: {}\ninput: v0 = {:.6g} {}, k = {:.6g} s^2/m^2, g = {} m/s^2{}\n\n"
+                       "  optimal angle   theta_opt {:>14.9f} deg\n  maximum range   L_max     {:>14.9f} {}\n",
+                       model_description(p.model), units.spd(p.launch.v0), units.S(), p.launch.k, p.launch.g,
+                       p.launch.height != 0 ? fmt::format(", height {:.6g} {}", units.len(p.launch.height), units.L()) : "", o.angle,
+                       units.len(o.range), units.L());
 }
 
 std::string run_angles(const ParsedLaunch& p, double range, const std::string& format) {
     auto a = midair::angles_for_range(range, p.launch, p.model, p.options);
-    json j{{"model", std::string(midair::to_string(p.model))}, {"range", range}, {"reachable", a.reachable}};
+    json j{{"model", std::string(midair::to_string(p.model))}, {"range", units.len(range)}, {"reachable", a.reachable}};
     if (a.reachable) j["angles"] = {a.low, a.high};
-    j["max_range"] = a.max.range;
+    j["max_range"] = units.len(a.max.range);
     j["optimal_angle"] = a.max.angle;
-    j["input"] = {{"v0", p.launch.v0}, {"k", p.launch.k}, {"g", p.launch.g}};
+    j["input"] = {{"v0", units.spd(p.launch.v0)}, {"k", p.launch.k}, {"g", p.launch.g}, {"height", units.len(p.launch.height)}};
+    j["units"] = units_json();
     if (!a.reachable)
-        throw Unreachable{fmt::format("--range = {}: beyond the maximum range {:.10g} m (at {:.6f} deg) for this speed and drag",
-                                      range, a.max.range, a.max.angle),
+        throw Unreachable{fmt::format("--range = {:.10g} {}: beyond the maximum range {:.10g} {} (at {:.6f} deg) for this speed and drag",
+                                      units.len(range), units.L(), units.len(a.max.range), units.L(), a.max.angle),
                           format == "json" ? j.dump(2) + "\n" : ""};
     if (format == "json") return j.dump(2) + "\n";
-    return fmt::format("model: {}\ninput: v0 = {} m/s, k = {:.6g} s^2/m^2, g = {} m/s^2, range L = {} m\n\n"
+    return fmt::format("model: {}\ninput: v0 = {:.6g} {}, k = {:.6g} s^2/m^2, g = {} m/s^2, range L = {:.10g} {}\n\n"
                        "  low angle       {:>14.9f} deg\n  high angle      {:>14.9f} deg\n"
-                       "  maximum range   {:>14.9f} m at {:.9f} deg\n",
-                       model_description(p.model), p.launch.v0, p.launch.k, p.launch.g, range, a.low, a.high, a.max.range, a.max.angle);
+                       "  maximum range   {:>14.9f} {} at {:.9f} deg\n",
+                       model_description(p.model), units.spd(p.launch.v0), units.S(), p.launch.k, p.launch.g, units.len(range), units.L(),
+                       a.low, a.high, units.len(a.max.range), units.L(), a.max.angle);
 }
 
 std::string run_inverse(ParsedLaunch p, const LaunchArgs& la, double range, const std::string& format) {
@@ -694,23 +768,26 @@ std::string run_inverse(ParsedLaunch p, const LaunchArgs& la, double range, cons
         std::string why = solved == "v0"  ? "no speed within the domain (v0 <= 1e6 m/s, k v0^2 <= 1e8) reaches it"
                           : solved == "k" ? "it exceeds the drag-free range at this speed and angle"
                                           : "it exceeds the maximum range at this speed and drag";
-        j["range"] = range;
-        throw Unreachable{fmt::format("--range = {}: unreachable: {}", range, why), format == "json" ? j.dump(2) + "\n" : ""};
+        j["range"] = units.len(range);
+        throw Unreachable{fmt::format("--range = {:.10g} {}: unreachable: {}", units.len(range), units.L(), why), format == "json" ? j.dump(2) + "\n" : ""};
     }
     double L = midair::solve(p.launch, p.model, p.options).range;
-    j["v0"] = p.launch.v0;
+    j["v0"] = units.spd(p.launch.v0);
     j["angle"] = p.launch.angle_deg;
     if (angle_high) j["angles"] = {p.launch.angle_deg, *angle_high};
     j["k"] = p.launch.k;
-    j["vterm"] = p.launch.k > 0 ? json(1 / std::sqrt(p.launch.k)) : json(nullptr);
+    j["vterm"] = p.launch.k > 0 ? json(units.spd(1 / std::sqrt(p.launch.k))) : json(nullptr);
     j["g"] = p.launch.g;
-    j["range"] = L;
+    j["range"] = units.len(L);
+    j["units"] = units_json();
     if (format == "json") return j.dump(2) + "\n";
-    std::string out = fmt::format("model: {}\nsolved for {} so that the range is {} m\n\n", model_description(p.model), solved, range);
-    out += fmt::format("  v0     {:>20.12g} m/s{}\n", p.launch.v0, solved == "v0" ? "   (solved)" : "");
+    std::string out = fmt::format("model: {}\nsolved for {} so that the range is {:.10g} {}\n\n", model_description(p.model), solved,
+                                  units.len(range), units.L());
+    out += fmt::format("  v0     {:>20.12g} {}{}\n", units.spd(p.launch.v0), units.S(), solved == "v0" ? "   (solved)" : "");
     out += fmt::format("  angle  {:>20.12g} deg{}\n", p.launch.angle_deg, solved == "angle" ? fmt::format("   (solved; high angle {:.12g})", *angle_high) : "");
-    out += fmt::format("  k      {:>20.12g} s^2/m^2{}\n", p.launch.k, solved == "k" ? fmt::format("   (solved; V_term = {:.10g} m/s)", 1 / std::sqrt(p.launch.k)) : "");
-    out += fmt::format("  range  {:>20.12g} m   (check: solve with these values)\n", L);
+    out += fmt::format("  k      {:>20.12g} s^2/m^2{}\n", p.launch.k,
+                       solved == "k" ? fmt::format("   (solved; V_term = {:.10g} {})", units.spd(1 / std::sqrt(p.launch.k)), units.S()) : "");
+    out += fmt::format("  range  {:>20.12g} {}   (check: solve with these values)\n", units.len(L), units.L());
     return out;
 }
 
@@ -885,7 +962,9 @@ const char* solve_examples =
     "  midair solve --v0 55 --angle 45 --ball baseball\n"
     "  midair solve --v0 80 --angle 45 --k 0.022 --model exact --format json\n"
     "  midair solve --v0 30 --angle 30 --mass 0.057 --diameter 0.067 --cd 0.55\n"
-    "  midair solve --v0 70 --angle 20 --vterm 22 --model rk4 --step 0.0005\n";
+    "  midair solve --v0 70 --angle 20 --vterm 22 --model rk4 --step 0.0005\n"
+    "  midair solve --v0 90mph --angle 30 --ball baseball-mlb --height 3ft --wind -5mph --model exact --units imperial\n"
+    "  midair solve --v0 20 --angle -10 --height 30 --k 0.002 --model exact     # thrown downward from a cliff\n";
 
 }  // namespace
 
@@ -902,9 +981,16 @@ int main(int argc, char** argv) {
     LaunchArgs la;
     std::string format_solve = "text", format_compare = "text", format_traj = "csv", format_paper = "text";
     std::string points = "101", curve = "x";
+    std::string units_text = "si";
+    auto add_units = [&units_text](CLI::App* sub) {
+        sub->add_option("--units", units_text,
+                        "si (default) | imperial: with imperial, values without a suffix are read in mph, ft, oz, F, inHg, and "
+                        "lengths and speeds are printed in ft and mph (k and g stay in SI)");
+    };
 
     auto* solve = app.add_subcommand("solve", "the seven characteristics of one launch with one model");
     add_launch_options(solve, la, true);
+    add_units(solve);
     solve->add_option("--format", format_solve, "text (default) | json");
     bool solve_check = false;
     solve->add_flag("--check", solve_check, "also compute the exact solution and warn where the formulas are off by more than 1 %");
@@ -912,12 +998,14 @@ int main(int argc, char** argv) {
 
     auto* compare = app.add_subcommand("compare", "analytic formulas against the exact solution, error of each characteristic in %");
     add_launch_options(compare, la, false);
+    add_units(compare);
     compare->add_option("--format", format_compare, "text (default) | json");
     compare->footer("Examples:\n  midair compare --v0 80 --angle 45 --ball shuttlecock\n"
                     "  midair compare --v0 55 --angle 20 --k 0.000625 --format json\n");
 
     auto* traj = app.add_subcommand("trajectory", "points of the trajectory: x,y (5) or t,y (9) for analytic; t,x,y,vx,vy otherwise");
     add_launch_options(traj, la, true);
+    add_units(traj);
     traj->add_option("--points", points, "number of points, 2..1000000 (default 101)");
     traj->add_option("--curve", curve, "analytic model only: x (default, y(x) by (5)) | t (y(t) by (9))");
     traj->add_option("--format", format_traj, "csv (default) | json");
@@ -929,12 +1017,14 @@ int main(int argc, char** argv) {
                 format_nomo = "text", range_text, threads_text = "0", contour_angles, model_nomo = "analytic";
     auto* optimal = app.add_subcommand("optimal", "the launch angle of maximum range, and that range (Table 2)");
     add_launch_options(optimal, la, true, Need::v0_only);
+    add_units(optimal);
     optimal->add_option("--format", format_opt, "text (default) | json");
     optimal->footer("Examples:\n  midair optimal --v0 55 --ball baseball\n  midair optimal --v0 70 --ball tennis --model exact --format json\n");
 
     auto* angles = app.add_subcommand("angles", "both launch angles that give a range (the line L = const of Figure 4)");
     angles->add_option("--range", range_text, "target range L, m (> 0)")->required();
     add_launch_options(angles, la, true, Need::v0_only);
+    add_units(angles);
     angles->add_option("--format", format_ang, "text (default) | json");
     angles->footer("Exit status 1 when the range is beyond the maximum range.\nExamples:\n"
                    "  midair angles --range 60 --v0 70 --ball tennis\n  midair angles --range 60 --v0 55 --ball baseball --model exact --format json\n");
@@ -942,6 +1032,7 @@ int main(int argc, char** argv) {
     auto* inverse = app.add_subcommand("inverse", "the speed, drag or angle that gives a range, from the other two");
     inverse->add_option("--range", range_text, "target range L, m (> 0)")->required();
     add_launch_options(inverse, la, true, Need::optional);
+    add_units(inverse);
     inverse->add_option("--format", format_inv, "text (default) | json");
     inverse->footer("Give exactly two of --v0, --angle and a drag option; exit status 1 when unreachable.\nExamples:\n"
                     "  midair inverse --range 100 --angle 30 --k 0.002 --model exact      # the speed\n"
@@ -1053,6 +1144,11 @@ int main(int argc, char** argv) {
             if (!m) throw UsageError{fmt::format("--model = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", name)};
             return *m;
         };
+        for (auto* sub : {solve, compare, traj, optimal, angles, inverse})
+            if (sub->parsed()) {
+                sub_name = "midair " + sub->get_name();
+                units.imperial = format_choice("--units", units_text, {"si", "imperial"}) == "imperial";
+            }
         if (airc->parsed()) {
             sub_name = "midair air";
             format_choice("--format", format_air, {"text", "json"});
@@ -1251,7 +1347,8 @@ int main(int argc, char** argv) {
         return 1;
     } catch (const midair::invalid_input& e) {
         // an option's check that only the model can make (the rk4 step's stability limit)
-        std::fprintf(stderr, "%s: --%s = %s: must be %s\n", sub_name.c_str(), e.parameter().c_str(), e.value().c_str(), e.valid_range().c_str());
+        const std::string option = e.parameter() == "height" ? height_option_given : "--" + e.parameter();
+        std::fprintf(stderr, "%s: %s = %s: must be %s\n", sub_name.c_str(), option.c_str(), e.value().c_str(), e.valid_range().c_str());
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: internal error: %s\n", sub_name.c_str(), e.what());

@@ -5,7 +5,8 @@
 // returns to y = 0.
 //
 // Domain (checked by validate(); anything else throws midair::invalid_input):
-//   0 < v0 <= 1e6 m/s, 0 < angle_deg <= 90, 0 <= k (s^2/m^2), 0 < g <= 1e4 m/s^2,
+//   0 < v0 <= 1e6 m/s, 0 < angle_deg <= 90 (or -90 <= angle_deg <= 0 when height > 0:
+//   thrown level or downward from above the landing level), 0 <= k (s^2/m^2), 0 < g <= 1e4 m/s^2,
 //   p = k v0^2 <= 1e8 (dimensionless drag; beyond it a flight is shorter than 1e-8 v0^2/g
 //   and none of the models has been verified there), |height| <= 1e6 m, all finite.
 // Angles are in degrees in the API: degrees are what users give, and they let midair
@@ -16,7 +17,7 @@ namespace midair {
 
 struct Launch {
     double v0 = 0;         ///< launch speed V0, m/s
-    double angle_deg = 0;  ///< launch angle theta0, degrees above the horizontal
+    double angle_deg = 0;  ///< launch angle theta0, degrees above the horizontal (negative: below)
     double k = 0;          ///< drag constant k = 1/V_term^2, s^2/m^2 (0: no drag)
     double g = 9.81;       ///< gravity, m/s^2
     /// Height of the launch point above the landing level, m (negative: the landing level
