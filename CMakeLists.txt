@@ -19,6 +19,7 @@ include(GNUInstallDirs)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # fit: Levenberg-Marquardt, least squares
 
 # Warnings for midair's own targets (never -ffast-math: it breaks NaN handling).
 add_library(midair_warnings INTERFACE)
@@ -35,7 +36,7 @@ configure_file(src/balls_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/src/balls_data.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/balls.csv)
 
 add_library(midair
-  src/air.cpp src/analytic.cpp src/balls.cpp src/batch.cpp src/drag.cpp src/error.cpp src/exact.cpp src/launch.cpp
+  src/air.cpp src/analytic.cpp src/balls.cpp src/batch.cpp src/drag.cpp src/error.cpp src/exact.cpp src/fit.cpp src/launch.cpp
   src/model.cpp src/optimize.cpp src/parabolic.cpp src/rk4.cpp src/sweep.cpp)
 add_library(midair::midair ALIAS midair)
 target_include_directories(midair PUBLIC
@@ -44,7 +45,7 @@ target_include_directories(midair PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(midair PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)
 target_compile_features(midair PUBLIC cxx_std_20)
-target_link_libraries(midair PUBLIC Threads::Threads PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:midair_warnings>)
+target_link_libraries(midair PUBLIC Threads::Threads PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:midair_warnings>)
 set_target_properties(midair PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(MIDAIR_BUILD_TOOLS)

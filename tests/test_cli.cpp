@@ -293,6 +293,42 @@ TEST(Cli, ImperialUnitsChangeNothingButUnits) {
     expect_usage_error("solve --v0 90 --angle 30 --ball baseball --units metric", "--units", "imperial");
 }
 
+// fit: points written from the exact trajectory (no noise) come back as the launch; bad
+// files are usage errors (exit 2), undeterminable data exit 1 with the reason.
+TEST(Cli, Fit) {
+    const std::string dir = std::string(MIDAIR_TEST_TMP) + "/fit" + std::to_string(getpid());
+    std::system(("mkdir -p " + dir).c_str());
+    auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir + "/" + name) << text;
+        return dir + "/" + name;
+    };
+    std::string csv = "# from midair trajectory\nt,x,y\n";
+    for (const auto& st : midair::ExactLaunch({25, 35, 0.003, 9.81}).sample(15))
+        if (st.t > 0 && st.y > 0) csv += fmt_args("%.17g,%.17g,%.17g\n", st.t, st.x, st.y);
+    auto j = json_run("fit --data " + write("good.csv", csv));
+    // noiseless data: the optimizer's tolerances (1e-12) and the integration's, 1e-7 relative
+    EXPECT_NEAR(j["v0"]["value"].get<double>() / 25, 1, 1e-7);
+    EXPECT_NEAR(j["angle"]["value"].get<double>() / 35, 1, 1e-7);
+    EXPECT_NEAR(j["k"]["value"].get<double>() / 0.003, 1, 1e-7);
+    EXPECT_TRUE(j["v0"].contains("sigma"));
+    EXPECT_LT(j["residual_rms"].get<double>(), 1e-8);
+    RunResult text = run("fit --data " + dir + "/good.csv");
+    EXPECT_EQ(text.status, 0);
+    EXPECT_NE(text.out.find("+-"), std::string::npos);
+    expect_usage_error("fit --data " + dir + "/missing.csv", "--data", "cannot be read");
+    expect_usage_error("fit --data " + write("hdr.csv", "t,x,z\n1,2,3\n"), "--data", "t,x,y or x,y");
+    expect_usage_error("fit --data " + write("num.csv", "x,y\n1,2\n2,oops\n"), "--data", "oops");
+    expect_usage_error("fit --data " + write("neg.csv", "x,y\n-1,2\n2,3\n3,3\n4,2\n"), "x = -1", ">= 0");
+    expect_usage_error("fit --data " + dir + "/good.csv --format xml", "--format", "xml");
+    RunResult line = run("fit --data " + write("line.csv", "x,y\n1,1\n2,2\n3,3\n4,4\n5,5\n") + " --format json");
+    EXPECT_EQ(line.status, 1);
+    EXPECT_EQ(nlohmann::json::parse(line.out)["converged"], false);
+    EXPECT_NE(line.err.find("curve downward"), std::string::npos) << line.err;
+    RunResult few = run("fit --data " + write("few.csv", "x,y\n1,1\n2,1.5\n3,1.8\n"));
+    EXPECT_EQ(few.status, 1);
+    EXPECT_NE(few.err.find("at least 4 points"), std::string::npos) << few.err;
+}
+
 TEST(Cli, Air) {
     RunResult a = run("air --altitude 1200 --format json");
     ASSERT_EQ(a.status, 0) << a.err;

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <cmath>
 #include <cstdio>
@@ -435,11 +436,14 @@ std::string run_solve(const ParsedLaunch& p, const std::string& format, bool che
         return j.dump(2) + "\n";
     }
     for (const auto& s : warnings) std::fprintf(stderr, "midair solve: warning: %s\n", s.c_str());
-    std::string out = fmt::format("model: {}\ninput: {}\n\n", model_description(p.model), input_line(p));
+    std::string model = model_description(p.model);
+    if (p.model == midair::Model::exact && p.launch.k > 0 && (p.launch.wind != 0 || p.launch.angle_deg <= 0))
+        model = "exact: system (1) in Cartesian form, Dormand-Prince 5(4) at 1e-14 (wind or a launch at or below the horizon)";
+    std::string out = fmt::format("model: {}\ninput: {}\n\n", model, input_line(p));
     for (int i = 0; i < 7; ++i) {
         auto v = shown(c, i);
         out += fmt::format("  {:<16}{:<9}{:>14} {}\n", quantities[i].name, quantities[i].symbol,
-                           v ? fmt_num(*v) : "none", v ? unit_of(i) : (p.launch.k == 0 ? "(no drag)" : "(none with wind)"));
+                           v ? fmt_num(*v) : "none", v ? unit_of(i) : (p.launch.k == 0 ? "(no drag)" : "(with wind)"));
     }
     return out;
 }
@@ -957,6 +961,103 @@ std::string run_nomogram(midair::Model m, const std::string& format) {
     return out;
 }
 
+// ------------------------------------------------------------------ fit
+/// Reads a CSV with a header row naming the columns t, x, y (or x, y), in any order; lines
+/// that are empty or start with '#' are skipped.
+struct Measured {
+    std::vector<double> t, x, y;
+};
+Measured read_points(const std::string& path) {
+    const std::string expect = "a readable CSV file with a header row t,x,y or x,y (SI units, from the launch point)";
+    std::ifstream in(path);
+    if (!in) throw UsageError{fmt::format("--data = '{}': cannot be read; must be {}", path, expect)};
+    std::string line;
+    std::vector<std::string> header;
+    int lineno = 0;
+    Measured m;
+    auto trim = [](std::string v) {
+        while (!v.empty() && (v.back() == ' ' || v.back() == '\r' || v.back() == '\t')) v.pop_back();
+        while (!v.empty() && (v.front() == ' ' || v.front() == '\t')) v.erase(v.begin());
+        return v;
+    };
+    int it = -1, ix = -1, iy = -1;
+    while (std::getline(in, line)) {
+        ++lineno;
+        line = trim(line);
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(trim(c));
+        if (header.empty()) {
+            header = cells;
+            for (int i = 0; i < int(cells.size()); ++i) {
+                int* slot = cells[i] == "t" ? &it : cells[i] == "x" ? &ix : cells[i] == "y" ? &iy : nullptr;
+                if (!slot || *slot >= 0)
+                    throw UsageError{fmt::format("--data = '{}': header '{}' (line {}): columns must be t,x,y or x,y, each once", path, line, lineno)};
+                *slot = i;
+            }
+            if (ix < 0 || iy < 0)
+                throw UsageError{fmt::format("--data = '{}': header '{}' (line {}): columns must be t,x,y or x,y", path, line, lineno)};
+            continue;
+        }
+        if (cells.size() != header.size())
+            throw UsageError{fmt::format("--data = '{}': line {} has {} values, the header {}; must be {}", path, lineno, cells.size(), header.size(), expect)};
+        auto num = [&](int i) {
+            return parse_number("--data", cells[i], fmt::format("a number (line {}, column {}) of {}", lineno, header[i], path));
+        };
+        if (it >= 0) m.t.push_back(num(it));
+        m.x.push_back(num(ix));
+        m.y.push_back(num(iy));
+    }
+    if (header.empty()) throw UsageError{fmt::format("--data = '{}': empty; must be {}", path, expect)};
+    return m;
+}
+
+std::string run_fit(const std::string& path, bool fit_height, const std::string& g_text, const std::string& format) {
+    const double g = parse_number("--g", g_text, "a finite number in (0, 1e4] (m/s^2)");
+    if (!(g > 0 && g <= 1e4)) throw UsageError{fmt::format("--g = {}: must be a finite number in (0, 1e4] (m/s^2)", g_text)};
+    Measured m = read_points(path);
+    midair::FitOptions o;
+    o.g = g;
+    o.fit_height = fit_height;
+    const std::string columns = m.t.empty() ? "x,y" : "t,x,y";
+    midair::FitResult f;
+    try {
+        f = midair::fit_trajectory(m.t, m.x, m.y, o);
+    } catch (const midair::invalid_input& e) {
+        throw UsageError{fmt::format("--data = '{}': {} = {}: must be {}", path, e.parameter(), e.value(), e.valid_range())};
+    } catch (const midair::fit_failure& e) {
+        json j{{"model", "exact"}, {"columns", columns}, {"points", m.x.size()}, {"converged", false}, {"reason", e.what()}};
+        throw Unreachable{fmt::format("--data = '{}': cannot fit: {}", path, e.what()), format == "json" ? j.dump(2) + "\n" : ""};
+    }
+    auto ej = [](const midair::Estimate& e) { return json{{"value", e.value}, {"sigma", e.sigma}}; };
+    if (format == "json") {
+        json j{{"model", "exact"}, {"columns", columns}, {"points", f.points}, {"converged", true}, {"v0", ej(f.v0)}, {"angle", ej(f.angle)},
+               {"k", ej(f.k)}};
+        if (f.height) j["height"] = ej(*f.height);
+        j["vterm"] = f.k.value > 0 ? json(1 / std::sqrt(f.k.value)) : json(nullptr);
+        j["g"] = g;
+        j["residual_rms"] = f.residual_rms;
+        j["iterations"] = f.iterations;
+        j["residuals"] = f.residuals;
+        return j.dump(2) + "\n";
+    }
+    std::string out = fmt::format("fit of the exact model to {} points ({}) of {}: Levenberg-Marquardt, {} iterations\n\n", f.points,
+                                  columns, path, f.iterations);
+    auto row = [&](const char* name, const midair::Estimate& e, const char* unit) {
+        out += fmt::format("  {:<14}{:>16.8g} +- {:<12.3g} {}\n", name, e.value, e.sigma, unit);
+    };
+    row("v0", f.v0, "m/s");
+    row("angle", f.angle, "deg");
+    row("k", f.k, "s^2/m^2");
+    if (f.height) row("height", *f.height, "m");
+    if (f.k.value > 0) out += fmt::format("  {:<14}{:>16.8g}                 m/s\n", "V_term", 1 / std::sqrt(f.k.value));
+    out += fmt::format("  {:<14}{:>16.3g}                 m\n\n", "residual RMS", f.residual_rms);
+    out += "+- is one standard deviation from the Jacobian: s^2 (J^T J)^-1, s^2 = RSS / (residuals - parameters)\n";
+    if (f.k.value < 0) out += "note: k < 0 is no physical drag; the data are consistent with no drag if |k| is within a few sigma of 0\n";
+    return out;
+}
+
 const char* solve_examples =
     "Examples:\n"
     "  midair solve --v0 55 --angle 45 --ball baseball\n"
@@ -1091,6 +1192,16 @@ int main(int argc, char** argv) {
 
     LaunchArgs air_args;
     std::string format_air = "text";
+    std::string fit_data, fit_g = "9.81", format_fit = "text";
+    bool fit_height = false;
+    auto* fitc = app.add_subcommand("fit", "fit v0, angle and k (and the launch height) to measured points of a flight, exact model");
+    fitc->add_option("--data", fit_data, "CSV file: header row t,x,y or x,y, then one point per line (m, s; x and t from the launch)")->required();
+    fitc->add_flag("--fit-height", fit_height, "also fit the launch height (else the launch is at y = 0)");
+    fitc->add_option("--g", fit_g, "gravity g, m/s^2 (default 9.81)");
+    fitc->add_option("--format", format_fit, "text (default) | json");
+    fitc->footer("Exit status 1 (and a reason) when the data cannot determine the parameters.\nExamples:\n"
+                 "  midair fit --data throw.csv\n  midair fit --data video_points.csv --fit-height --format json\n");
+
     auto* airc = app.add_subcommand("air", "air density and kinematic viscosity: standard atmosphere or from the weather");
     add_air_options(airc, air_args);
     airc->add_option("--format", format_air, "text (default) | json");
@@ -1149,7 +1260,11 @@ int main(int argc, char** argv) {
                 sub_name = "midair " + sub->get_name();
                 units.imperial = format_choice("--units", units_text, {"si", "imperial"}) == "imperial";
             }
-        if (airc->parsed()) {
+        if (fitc->parsed()) {
+            sub_name = "midair fit";
+            format_choice("--format", format_fit, {"text", "json"});
+            out = run_fit(fit_data, fit_height, fit_g, format_fit);
+        } else if (airc->parsed()) {
             sub_name = "midair air";
             format_choice("--format", format_air, {"text", "json"});
             auto air = parse_air(air_args);

@@ -8,6 +8,7 @@
 #include "midair/drag.hpp"
 #include "midair/error.hpp"
 #include "midair/exact.hpp"
+#include "midair/fit.hpp"
 #include "midair/launch.hpp"
 #include "midair/model.hpp"
 #include "midair/parabolic.hpp"
