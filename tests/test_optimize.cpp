@@ -172,4 +172,31 @@ TEST(Sweep, StopsWhenTheSinkSaysSoAndValidatesCorners) {
     EXPECT_FALSE(called);
 }
 
+// From a height: without drag the optimum has the closed form sin(theta) =
+// 1 / sqrt(2 + 2 g h / v0^2), L_max = (v0^2/g) sqrt(1 + 2 g h / v0^2) (Lichtman's result);
+// with drag, exact and rk4 at 0.25 ms (independent integrations; rk4 L error ~4e-11 there,
+// 1e-8 at 1 ms scaled by step^4) agree on the optimum.
+// The optimizer's angle is good to ~1e-9 deg (Optimal.AgainstHighPrecisionOptimization).
+TEST(Optimal, FromAHeight) {
+    for (double h : {2.0, 10.0, -3.0}) {
+        Launch l{30, 45, 0, 9.81, h};
+        auto o = optimal_angle(l, Model::parabolic);
+        double q = 2 * 9.81 * h / (30.0 * 30.0);
+        EXPECT_NEAR(o.angle, std::asin(1 / std::sqrt(2 + q)) * 180 / M_PI, 1e-8) << h;
+        EXPECT_NEAR(o.range / (30.0 * 30.0 / 9.81 * std::sqrt(1 + q)), 1, 1e-13) << h;
+    }
+    Launch l{30, 45, 0.002, 9.81, 10};
+    auto e = optimal_angle(l, Model::exact), r = optimal_angle(l, Model::rk4, SolveOptions{2.5e-4});
+    EXPECT_NEAR(e.angle, r.angle, 1e-6);
+    EXPECT_NEAR(e.range / r.range, 1, 1e-10);
+    EXPECT_LT(e.angle, optimal_angle({30, 45, 0.002, 9.81, 0}, Model::exact).angle);  // lower from a height
+    auto a = angles_for_range(40, l, Model::exact);
+    ASSERT_TRUE(a.reachable);
+    for (double ang : {a.low, a.high}) {
+        Launch t = l;
+        t.angle_deg = ang;
+        EXPECT_NEAR(solve_exact(t).range / 40, 1, 1e-10) << ang;
+    }
+}
+
 }  // namespace
