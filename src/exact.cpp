@@ -11,7 +11,6 @@
 #include "midair/exact.hpp"
 
 #include <boost/math/quadrature/gauss.hpp>
-#include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint.hpp>
 
@@ -20,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "angles.hpp"
@@ -35,6 +35,10 @@ constexpr double rad2deg = 180 / pi;
 
 /// atanh(s) for 0 <= s < 1, accurate as s -> 1 (given c = sqrt(1 - s^2) accurately).
 double atanh_sc(double s, double c) { return s < 0.5 ? std::atanh(s) : std::log1p(s) - std::log(c); }
+
+/// atanh(s) = log((1 + s)/c) = log1p(s (1 + s/(1 + c)) / c) for 0 <= s < 1, c = sqrt(1 - s^2):
+/// a sum of positive terms in one call (1 - c = s^2/(1 + c)), for the integrands' hot path.
+double atanh_sc1(double s, double c) { return std::log1p(s * (1 + s / (1 + c)) / c); }
 
 /// f[u, v] = (f(v) - f(u)) / (v - u) for 0 <= u <= v, f(u) = u sqrt(1 + u^2) + asinh(u).
 double f_divdiff(double u, double v) {
@@ -110,9 +114,34 @@ struct Flight {
     }
     // Den on the descending branch from sin(phi), cos(phi), phi = -theta
     double den_down_sc(double sphi, double cphi) const {
-        return cphi * cphi * P1 + p * c0 * c0 * (sphi + cphi * cphi * atanh_sc(sphi, cphi));
+        return cphi * cphi * P1 + p * c0 * c0 * (sphi + cphi * cphi * atanh_sc1(sphi, cphi));
     }
 };
+
+/// The rest of the asymptote, (1/g) int_0^psid V^2 dpsi (psi = 90 deg + theta, from the
+/// vertical up to the impact). At psi = 0 the integrand has a psi^2 log(psi) term (from
+/// cos^2(phi) atanh(sin phi)); with psi = u^2 it becomes u^5 log(u), smooth enough for the
+/// 20-point rule (error ~ n^-12). Den's complex zeros near the vertical, psi ~ +-i a with
+/// a ~ c0 sqrt(p/P1) (the layer of near-vertical descents), sit at u = sqrt(a) e^(+-i pi/4):
+/// the lower half's pieces are graded from u = -sqrt(a)/2, so each is no longer than its
+/// distance to them. The upper half's are graded toward the real zero of Den beyond the
+/// launch, at psi = 90 deg + theta* with theta* > theta0 (close to the impact for small
+/// theta0 under heavy drag), taken at theta0 (nearer: conservative).
+double asymptote_tail(const Flight& F, double W2, double psid, double th0r) {
+    if (!(psid > 0)) return 0;
+    // |P1|: P1 < 0 for some downward launches; the larger denominator only brings the
+    // assumed zeros nearer (conservative)
+    const double P1a = std::fabs(F.P1) + std::numeric_limits<double>::min();
+    const double log_term = std::max(0.0, std::log(2 / (F.c0 * std::sqrt(F.p / P1a))));
+    const double a = F.c0 * std::sqrt(F.p / (P1a + F.p * F.c0 * F.c0 * (log_term + 1)));
+    const double ub = std::sqrt(psid);
+    auto f = [&](double u) {
+        double psi = u * u;
+        return V3{2 * u * W2 / F.den_down_sc(std::cos(psi), std::sin(psi)), 0, 0};
+    };
+    const double mid = 0.5 * ub;
+    return (graded(f, 0.0, mid, -0.5 * std::sqrt(a)) + graded(f, mid, ub, std::sqrt(pi / 2 + th0r))).x / F.g;
+}
 
 /// With wind, V(theta) of (2) no longer holds (drag acts on the air-relative velocity);
 /// the exact model then integrates the equations of motion in Cartesian form with Boost's
@@ -180,10 +209,8 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
             const auto [s0, c0] = detail::sincos_deg(launch.angle_deg);
             const double p = launch.k * launch.v0 * launch.v0, W2 = launch.v0 * launch.v0 * c0 * c0;
             const Flight F{launch.v0, launch.g, s0, c0, s0 / c0, p, 1 + p * (s0 + c0 * c0 * std::atanh(s0))};
-            static thread_local boost::math::quadrature::tanh_sinh<double> ts0;
-            auto xas_f = [&](double psi) { return W2 / F.den_down_sc(std::cos(psi), std::sin(psi)); };
             const double psid = (90 + result_.impact_angle) * (pi / 180);
-            result_.asymptote_x = c0 == 0 ? 0.0 : result_.range + ts0.integrate(xas_f, 0.0, psid, 1e-13) / launch.g;
+            result_.asymptote_x = c0 == 0 ? 0.0 : result_.range + asymptote_tail(F, W2, psid, launch.angle_deg * (pi / 180));
         }
         return;
     }
@@ -277,6 +304,8 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     // from the upper end away from s_hi, meeting in the middle.
     const double s_lo = by_psi ? 0.0 : -th0r, s_hi = by_psi ? pi / 2 + th0r : pi / 2;
     auto piecewise = [&](double lo, double hi) {
+        // one piece when it is no longer than its distance to both singular points
+        if (hi - lo <= std::min(lo - s_lo, s_hi - hi)) return gauss_legendre(down_f, lo, hi);
         double mid = 0.5 * (lo + hi);
         return graded(down_f, lo, mid, s_lo) + graded(down_f, mid, hi, s_hi);
     };
@@ -284,46 +313,60 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     auto descent = [&](double v) { return (by_psi ? piecewise(v, pi / 2) : piecewise(0.0, v)) * (1 / g); };
 
     // impact: Yd(v) = H, Yd = (1/g) int V^2 tan(phi) dphi from the apex. Newton's method
-    // (Boost), kept in a bracket, from the analytic model's angle. The functor integrates
-    // only from the previous iterate to the new one, so late iterations cost one piece.
+    // (Boost), kept in a bracket, from the analytic model's angle. The descent's x, y, t
+    // are carried from iterate to iterate: each step integrates only from the previous
+    // iterate to the new one, so late iterations (and the bracket search around the
+    // guess, and the final x and t) cost one piece each.
     double v_guess = by_psi ? pi / 2 - phi_guess : phi_guess;
     const double sgn = by_psi ? -1 : 1;  // dYd/dv has the sign of sgn
     double v_cur = v_guess;
-    double Y_cur = descent(v_cur).y;
-    auto Yd = [&](double v) {
+    V3 cur = descent(v_cur);
+    auto move_to = [&](double v) {
         if (v != v_cur) {
             double lo = std::min(v, v_cur), hi = std::max(v, v_cur);
-            double piece = piecewise(lo, hi).y / g;
-            Y_cur += (v > v_cur ? sgn : -sgn) * piece;
+            V3 piece = piecewise(lo, hi) * (1 / g);
+            cur += piece * (v > v_cur ? sgn : -sgn);
             v_cur = v;
         }
-        return Y_cur;
+        return cur;
     };
-    double v_lo, v_hi;
-    if (by_psi) {
-        v_lo = 1e-3 * v_guess, v_hi = pi / 2;
-        while (descent(v_lo).y < drop) v_lo *= 1e-3;
-    } else {
-        v_lo = 0, v_hi = std::min(4 * v_guess, pi / 2 * (1 - 1e-9));
-        while (descent(v_hi).y < drop) v_hi = 0.5 * (v_hi + pi / 2);
+    // bracket: steps away from the guess, growing, until Yd - drop changes sign (the
+    // guess is usually within 1 %); the variable's range is (0, pi/2)
+    const double vmax = pi / 2 * (1 - 1e-9);
+    double v_lo = 0, v_hi = vmax;
+    {
+        const double y0 = cur.y - drop;
+        const bool rising = (y0 < 0) == (sgn > 0);  // toward larger v (Yd grows with v when sgn > 0)
+        double step = 0.01 * std::min(v_guess, pi / 2 - v_guess) + 1e-300;
+        double v = v_guess, y = y0, v_prev = v_guess;
+        for (int i = 0; i < 200 && (y < 0) == (y0 < 0); ++i) {
+            // never onto an end of (0, pi/2): the integrals diverge there (y as psi -> 0),
+            // and the carried sums would lose their precision to the huge value
+            double next = rising ? std::min(v + step, v + 0.75 * (vmax - v)) : std::max(v - step, 0.25 * v);
+            if (next == v) break;
+            v_prev = v;
+            v = next;
+            y = move_to(v).y - drop;
+            step *= 4;
+        }
+        (rising ? v_hi : v_lo) = v;
+        (rising ? v_lo : v_hi) = v_prev;
+        if (y == 0) v_guess = v;
     }
     auto fn = [&](double v) {
         auto [sp, cp] = sc(v);
         double dY = W2 / F.den_down_sc(sp, cp) * (sp / cp) / g;
-        return std::pair<double, double>(Yd(v) - drop, sgn * dY);
+        return std::pair<double, double>(move_to(v).y - drop, sgn * dY);
     };
     std::uintmax_t iters = 60;
-    const double vd = boost::math::tools::newton_raphson_iterate(fn, v_guess, v_lo, v_hi, 50, iters);
+    const double vd = boost::math::tools::newton_raphson_iterate(fn, std::clamp(v_guess, v_lo, v_hi), v_lo, v_hi, 50, iters);
     const double phid = by_psi ? pi / 2 - vd : vd;
 
-    const V3 down = descent(vd);
+    const V3 down = move_to(vd);
     const double L = x_a + down.x, T = t_a + down.t;
-    // asymptote x(-90 deg) = L + (1/g) int_0^psid V^2 dpsi, by tanh-sinh in psi, which
-    // copes with the logarithmic endpoint psi = 0
-    static thread_local boost::math::quadrature::tanh_sinh<double> ts;  // abscissae computed once
-    auto xas_f = [&](double psi) { return W2 / F.den_down_sc(std::cos(psi), std::sin(psi)); };
+    // asymptote x(-90 deg) = L + (1/g) int_0^psid V^2 dpsi
     const double psid = by_psi ? vd : pi / 2 - vd;
-    const double xas = L + ts.integrate(xas_f, 0.0, psid, 1e-13) / g;
+    const double xas = L + asymptote_tail(F, W2, psid, th0r);
 
     r.range = L;
     r.apex_x = x_a;
