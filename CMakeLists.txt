@@ -39,6 +39,28 @@ add_library(midair
   src/air.cpp src/analytic.cpp src/balls.cpp src/batch.cpp src/drag.cpp src/error.cpp src/exact.cpp src/fit.cpp src/launch.cpp
   src/model.cpp src/optimize.cpp src/parabolic.cpp src/rk4.cpp src/sweep.cpp)
 add_library(midair::midair ALIAS midair)
+
+# SIMD kernels of the analytic batch path (xsimd), one per instruction set, each compiled
+# with its own flags and chosen at run time (src/batch.cpp). -ffp-contract=off: no fused
+# multiply-adds, so that the lanes round like the scalar code.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set(MIDAIR_SIMD_DEFAULT ON)
+else()
+  set(MIDAIR_SIMD_DEFAULT OFF)
+endif()
+option(MIDAIR_SIMD "Vectorized analytic batch path (xsimd; SSE2/AVX2/AVX-512 by run-time dispatch)" ${MIDAIR_SIMD_DEFAULT})
+if(MIDAIR_SIMD)
+  # xsimd is header-only; its CMake package would also link xtl, which midair does not use
+  find_path(MIDAIR_XSIMD_INCLUDE xsimd/xsimd.hpp REQUIRED)
+  target_sources(midair PRIVATE src/batch_sse2.cpp src/batch_avx2.cpp src/batch_avx512.cpp)
+  set_source_files_properties(src/batch_sse2.cpp PROPERTIES COMPILE_OPTIONS "-msse2;-ffp-contract=off")
+  set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  # GCC 12's avx512fintrin.h trips -Wuninitialized on its own _mm512_undefined_pd() idiom
+  set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-ffp-contract=off;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  target_compile_definitions(midair PRIVATE MIDAIR_HAVE_SIMD)
+  target_include_directories(midair SYSTEM PRIVATE ${MIDAIR_XSIMD_INCLUDE})
+endif()
 target_include_directories(midair PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>

@@ -76,8 +76,11 @@ void BM_exact_scalar(benchmark::State& s) { run(s, [](const midair::Launch& l) {
 // (test Rk4.ConvergesAtFourthOrder; docs/performance.md)
 void BM_rk4_scalar_step_1ms(benchmark::State& s) { run(s, [](const midair::Launch& l) { return midair::solve_rk4(l, 1e-3); }); }
 
+// Arguments: isa (0 scalar lanes, 1 sse2, 2 avx2, 3 avx512: lowered to what the CPU runs,
+// and the name says which ran), threads, n lanes per call.
 void BM_analytic_batch(benchmark::State& state) {
-    const std::size_t n = 4096;
+    const auto isa = midair::set_batch_isa(static_cast<midair::SimdIsa>(state.range(0)));
+    const auto n = std::size_t(state.range(2));
     auto ls = launches();
     std::vector<double> v0(n), a(n), k(n), o[7];
     for (std::size_t i = 0; i < n; ++i) v0[i] = ls[i % ls.size()].v0, a[i] = ls[i % ls.size()].angle_deg, k[i] = ls[i % ls.size()].k;
@@ -85,8 +88,10 @@ void BM_analytic_batch(benchmark::State& state) {
     std::vector<midair::LaneStatus> st(n);
     for (auto _ : state)
         benchmark::DoNotOptimize(midair::solve_batch({v0, a, k, 9.81}, {o[0], o[1], o[2], o[3], o[4], o[5], o[6], st},
-                                                     midair::Model::analytic, unsigned(state.range(0))));
+                                                     midair::Model::analytic, unsigned(state.range(1))));
     state.SetItemsProcessed(state.iterations() * n);
+    state.SetLabel(midair::to_string(isa));
+    midair::set_batch_isa(midair::SimdIsa::avx512);  // back to the best
 }
 
 template <midair::Model M>
@@ -120,7 +125,12 @@ void BM_sweep_analytic_1000x1000(benchmark::State& state) {
 
 BENCHMARK(BM_baseline_plain_analytic_scalar);
 BENCHMARK(BM_analytic_scalar);
-BENCHMARK(BM_analytic_batch)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK(BM_analytic_batch)
+    ->ArgNames({"isa", "threads", "n"})
+    ->Args({0, 1, 4096})->Args({1, 1, 4096})->Args({2, 1, 4096})->Args({3, 1, 4096})  // per instruction set, one thread
+    ->Args({3, 2, 4096})->Args({3, 2, 65536})                                          // all threads
+    ->Args({3, 1, 8})->Args({3, 1, 64})->Args({3, 1, 512})->Args({3, 1, 65536})        // batch size
+    ->UseRealTime();
 BENCHMARK(BM_exact_scalar)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_rk4_scalar_step_1ms)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_optimal<midair::Model::analytic>)->Name("BM_optimal_analytic")->Unit(benchmark::kMicrosecond);

@@ -9,6 +9,7 @@ packages=(
   cmake ninja-build g++ pkg-config        # build
   libboost-dev                            # Boost.Math quadrature and roots, Boost.Odeint
   libfmt-dev libcli11-dev nlohmann-json3-dev
+  libxsimd-dev                            # SIMD batch path (analytic model)
   libeigen3-dev                           # fit: Levenberg-Marquardt (unsupported/Eigen), least squares
   libgtest-dev libbenchmark-dev           # tests, benchmarks
   python3 python3-mpmath                  # scripts/gen_reference.py (reference data), figure tests

@@ -1,15 +1,111 @@
 #include "midair/batch.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <limits>
 #include <thread>
 #include <vector>
 
+#include "angles.hpp"
+#include "batch_simd.hpp"
 #include "midair/characteristics.hpp"
 #include "midair/error.hpp"
 #include "midair/launch.hpp"
 
+#if defined(MIDAIR_HAVE_SIMD)
+#include <xsimd/config/xsimd_config.hpp>
+#include <xsimd/config/xsimd_cpuid.hpp>
+#endif
+
 namespace midair {
+namespace {
+
+/// the best instruction set built and run by this CPU
+SimdIsa best_isa() noexcept {
+#if defined(MIDAIR_HAVE_SIMD)
+    const auto a = xsimd::available_architectures();
+    if (a.avx512f) return SimdIsa::avx512;
+    if (a.avx2) return SimdIsa::avx2;
+    if (a.sse2) return SimdIsa::sse2;
+#endif
+    return SimdIsa::scalar;
+}
+
+std::atomic<SimdIsa>& current_isa() {
+    static std::atomic<SimdIsa> isa{best_isa()};
+    return isa;
+}
+
+/// tan 89 deg's side of the asymptote (analytic.cpp, Tan89): cos 89 deg, gfun(tan 89 deg)
+struct Tan89 {
+    double cos89, g89;
+};
+const Tan89& tan89() {
+    static const Tan89 t = [] {
+        detail::SinCos sc = detail::sincos_deg(89);
+        double v = sc.s / sc.c;
+        return Tan89{sc.c, v / (std::sqrt(1 + v * v) + v) + std::asinh(v)};
+    }();
+    return t;
+}
+
+/// SIMD lanes of the analytic model from lane 0 on; returns how many were done (a multiple
+/// of the width; the rest is for the scalar path)
+std::size_t analytic_simd(SimdIsa isa, const BatchInput& in, const BatchOutput& out, std::size_t lo, std::size_t hi) {
+#if defined(MIDAIR_HAVE_SIMD)
+    if (isa == SimdIsa::scalar) return 0;
+    const Tan89& t = tan89();
+    constexpr std::size_t block = 1024;  // status bytes per block, on the stack
+    unsigned char valid[block];
+    std::size_t i = lo;
+    while (i < hi) {
+        const std::size_t n = std::min(block, hi - i);
+        double* outs[7] = {out.range.data() + i,       out.apex_x.data() + i,       out.max_height.data() + i, out.flight_time.data() + i,
+                           out.ascent_time.data() + i, out.impact_angle.data() + i, out.asymptote_x.data() + i};
+        auto kernel = isa == SimdIsa::avx512 ? detail::analytic_lanes_avx512
+                      : isa == SimdIsa::avx2 ? detail::analytic_lanes_avx2
+                                             : detail::analytic_lanes_sse2;
+        const std::size_t done = kernel(in.v0.data() + i, in.angle_deg.data() + i, in.k.data() + i, in.g, outs, valid, n, t.cos89, t.g89);
+        for (std::size_t l = 0; l < done; ++l) out.status[i + l] = valid[l] ? LaneStatus::ok : LaneStatus::invalid_input;
+        i += done;
+        if (done < n) break;  // a tail shorter than the width
+    }
+    return i - lo;
+#else
+    (void)isa, (void)in, (void)out, (void)lo, (void)hi;
+    return 0;
+#endif
+}
+
+}  // namespace
+
+SimdIsa batch_isa() noexcept { return current_isa().load(); }
+
+SimdIsa set_batch_isa(SimdIsa isa) noexcept {
+    SimdIsa best = best_isa();
+    SimdIsa use = static_cast<unsigned char>(isa) < static_cast<unsigned char>(best) ? isa : best;
+    current_isa().store(use);
+    return use;
+}
+
+unsigned simd_width(SimdIsa isa) noexcept {
+    switch (isa) {
+        case SimdIsa::sse2: return 2;
+        case SimdIsa::avx2: return 4;
+        case SimdIsa::avx512: return 8;
+        default: return 1;
+    }
+}
+
+const char* to_string(SimdIsa isa) noexcept {
+    switch (isa) {
+        case SimdIsa::sse2: return "sse2";
+        case SimdIsa::avx2: return "avx2";
+        case SimdIsa::avx512: return "avx512";
+        default: return "scalar";
+    }
+}
 
 std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model model, unsigned threads,
                         const SolveOptions& options) noexcept {
@@ -17,9 +113,10 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
     for (auto s : {out.range.size(), out.apex_x.size(), out.max_height.size(), out.flight_time.size(), out.ascent_time.size(),
                    out.impact_angle.size(), out.asymptote_x.size(), out.status.size()})
         n = std::min(n, s);
+    const SimdIsa isa = model == Model::analytic ? batch_isa() : SimdIsa::scalar;
     auto lanes = [&](std::size_t lo, std::size_t hi) {
         constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-        for (std::size_t i = lo; i < hi; ++i) {
+        for (std::size_t i = lo + analytic_simd(isa, in, out, lo, hi); i < hi; ++i) {
             try {
                 Characteristics c = solve({in.v0[i], in.angle_deg[i], in.k[i], in.g}, model, options);
                 out.range[i] = c.range;
@@ -41,7 +138,7 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
     threads = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 64)));  // >= 64 lanes a thread
     try {
         std::vector<std::jthread> pool;
-        const std::size_t per = (n + threads - 1) / threads;
+        const std::size_t per = ((n + threads - 1) / threads + 7) / 8 * 8;  // whole vectors a thread
         for (unsigned t = 1; t < threads; ++t) pool.emplace_back(lanes, std::min(n, t * per), std::min(n, (t + 1) * per));
         lanes(0, std::min(n, per));
     } catch (...) {

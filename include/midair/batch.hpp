@@ -1,10 +1,14 @@
 // midair/batch.hpp -- many launches in one call: structure-of-arrays in and out, split
 // across threads, never throwing.
 //
-// Status: the lanes are evaluated by the scalar code of each model, so the batch results
-// equal the scalar results bit for bit (0 ulp; tests/test_batch.cpp). Explicit SIMD
-// (xsimd/Highway) is not implemented yet: see docs/performance.md for the measured cost
-// and what remains.
+// The analytic model runs on SIMD lanes (xsimd): SSE2 (2 lanes), AVX2 (4) or AVX-512F (8),
+// chosen at run time from what the CPU has among the kernels built (CMake option
+// MIDAIR_SIMD, ON by default on x86-64; OFF: scalar lanes only). Each kernel is the
+// scalar code transcribed to lanes; with xsimd's transcendental functions instead of
+// glibc's, a lane differs from the scalar path by at most a few ulps (the budget per output
+// is stated and tested in tests/test_batch.cpp); a count of lanes that is not a multiple of
+// the width ends on the scalar path. The other models evaluate each lane by their scalar
+// code (0 ulp from it).
 #pragma once
 
 #include <cstddef>
@@ -31,6 +35,21 @@ struct BatchOutput {
     std::span<double> range, apex_x, max_height, flight_time, ascent_time, impact_angle, asymptote_x;
     std::span<LaneStatus> status;
 };
+
+/// Instruction sets of the batch path's analytic kernel.
+enum class SimdIsa : unsigned char { scalar = 0, sse2 = 1, avx2 = 2, avx512 = 3 };
+
+/// The instruction set solve_batch uses for the analytic model: the best one this CPU runs
+/// among those built, unless lowered by set_batch_isa().
+SimdIsa batch_isa() noexcept;
+/// Lowers (or restores) the instruction set of the batch path, for tests and benchmarks:
+/// uses `isa` if this CPU runs it and it was built, else the best one below it; returns the
+/// one now in use. Process-wide.
+SimdIsa set_batch_isa(SimdIsa isa) noexcept;
+/// Lanes per vector of an instruction set (1 for scalar).
+unsigned simd_width(SimdIsa isa) noexcept;
+/// "scalar", "sse2", "avx2", "avx512".
+const char* to_string(SimdIsa isa) noexcept;
 
 /// Evaluates n = min(input sizes, output sizes) lanes on `threads` threads (0: all
 /// hardware threads) and returns n. Never throws: an invalid lane (NaN, infinity, outside

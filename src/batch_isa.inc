@@ -1,0 +1,18 @@
+// One instruction set's SIMD lanes of the analytic model, included by src/batch_<isa>.cpp
+// after defining MIDAIR_SIMD_NS (a namespace of its own), MIDAIR_SIMD_ARCH (the xsimd
+// architecture) and MIDAIR_SIMD_FN (the entry point declared in batch_simd.hpp). Each such
+// file is compiled with its own -m flags (CMakeLists.txt); batch.cpp dispatches at run time.
+#include "analytic_simd.hpp"
+#include "batch_simd.hpp"
+
+namespace midair::detail {
+
+std::size_t MIDAIR_SIMD_FN(const double* v0, const double* deg, const double* k, double g, double* const* out, unsigned char* valid,
+                           std::size_t n, double cos89, double g89) {
+    constexpr std::size_t W = xsimd::batch<double, xsimd::MIDAIR_SIMD_ARCH>::size;
+    const std::size_t m = n / W * W;
+    MIDAIR_SIMD_NS::analytic_lanes<xsimd::MIDAIR_SIMD_ARCH>(v0, deg, k, g, out, valid, m, cos89, g89);
+    return m;
+}
+
+}  // namespace midair::detail
