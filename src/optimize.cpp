@@ -3,10 +3,14 @@
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/roots.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 #include <limits>
 #include <numbers>
 
+#include "midair/batch.hpp"
 #include "midair/characteristics.hpp"
 #include "midair/error.hpp"
 #include "midair/rk4.hpp"
@@ -33,12 +37,93 @@ double root(F f, double a, double b, double fa, double fb) {
     return 0.5 * (r.first + r.second);
 }
 
+/// L at n <= 16 angles. In still air from the ground, in one solve_batch call (the
+/// analytic model's SIMD lanes; padded to whole vectors); otherwise by solve(). Throws
+/// invalid_input as solve() would for an invalid lane.
+void ranges_at(const Launch& l, const double* angles, double* L, int n, Model m, const SolveOptions& o) {
+    if (l.height != 0 || l.wind != 0 || m != Model::analytic) {
+        for (int i = 0; i < n; ++i) L[i] = range_at(l, angles[i], m, o);
+        return;
+    }
+    constexpr int N = 16;
+    const int w = int(simd_width(batch_isa()));
+    const int lanes = std::min(N, (n + w - 1) / w * w);
+    std::array<double, N> v0, ang, k, out[7];
+    std::array<LaneStatus, N> st;
+    for (int i = 0; i < lanes; ++i) v0[i] = l.v0, k[i] = l.k, ang[i] = angles[std::min(i, n - 1)];
+    auto span = [lanes](auto& a) { return std::span(a.data(), std::size_t(lanes)); };
+    solve_batch({span(v0), span(ang), span(k), l.g},
+                {span(out[0]), span(out[1]), span(out[2]), span(out[3]), span(out[4]), span(out[5]), span(out[6]), span(st)}, m, 1, o);
+    for (int i = 0; i < n; ++i) L[i] = st[i] == LaneStatus::ok ? out[0][i] : range_at(l, angles[i], m, o);  // the latter throws
+}
+
+/// Newton's method on dL/dtheta = 0 from `guess` (degrees), derivatives by central
+/// differences of step h = 1e-3 rad: three points (error ~h^2, enough while the Newton step
+/// is large) until the step is below 1e-3 deg, then five points (truncation ~h^4 L^(5)/30,
+/// ~1e-13 relative; rounding ~eps L / h ~ 1e-13): quadratic convergence, stopped once a
+/// five-point step is below 1e-5 deg (the error after it is then ~(step in rad)^2 < 1e-13
+/// rad). The analytic model evaluates the five points in one SIMD batch. Returns nullopt
+/// if the iteration leaves (2h, 90 - 2h), meets a point where L is not concave, or takes a
+/// step over 10 deg: the caller falls back to bracketing.
+std::optional<double> newton_optimum(const Launch& l, double guess, Model m, const SolveOptions& o) {
+    const double h = 1e-3 / rad;  // degrees
+    double a = guess;
+    bool five = m == Model::analytic;  // five points cost as much as three in one vector
+    for (int it = 0; it < 20; ++it) {
+        if (!(a - 2 * h > 0 && a + 2 * h < 90)) return std::nullopt;
+        double d1, d2;
+        if (five) {
+            const double ang[5] = {a - 2 * h, a - h, a, a + h, a + 2 * h};
+            double L[5];
+            ranges_at(l, ang, L, 5, m, o);
+            d1 = (L[0] - 8 * L[1] + 8 * L[3] - L[4]) / (12 * h);
+            d2 = (-L[0] + 16 * L[1] - 30 * L[2] + 16 * L[3] - L[4]) / (12 * h * h);
+        } else {
+            const double ang[3] = {a - h, a, a + h};
+            double L[3];
+            ranges_at(l, ang, L, 3, m, o);
+            d1 = (L[2] - L[0]) / (2 * h);
+            d2 = (L[2] - 2 * L[1] + L[0]) / (h * h);
+        }
+        if (!(d2 < 0)) return std::nullopt;
+        const double step = -d1 / d2;
+        if (!(std::fabs(step) <= 10)) return std::nullopt;
+        a += step;
+        if (five && std::fabs(step) < 1e-5) return a;
+        if (std::fabs(step) < 1e-3) five = true;
+    }
+    return std::nullopt;
+}
+
+/// A start for Newton: the analytic model's own optimum for other models (from the ground
+/// in still air: it is within ~0.2 deg of the exact one, Table 2); for the analytic model
+/// the vertex of the parabola through the best of 16 angles and its neighbours.
+double optimum_guess(const Launch& launch, Model m, const SolveOptions& o) {
+    if (m != Model::analytic) {
+        Launch level = launch;
+        level.height = 0, level.wind = 0;
+        if (auto a = newton_optimum(level, optimum_guess(level, Model::analytic, o), Model::analytic, o)) return *a;
+        return 45;
+    }
+    constexpr int n = 16;
+    double ang[n], L[n];
+    for (int i = 0; i < n; ++i) ang[i] = 90.0 * (i + 0.5) / n;
+    ranges_at(launch, ang, L, n, m, o);
+    int j = int(std::max_element(L, L + n) - L);
+    j = std::clamp(j, 1, n - 2);
+    const double den = L[j - 1] - 2 * L[j] + L[j + 1];
+    const double dx = den < 0 ? 0.5 * (L[j - 1] - L[j + 1]) / den : 0.0;
+    return ang[j] + std::clamp(dx, -1.0, 1.0) * (90.0 / n);
+}
+
 }  // namespace
 
 Optimum optimal_angle(const Launch& launch, Model m, const SolveOptions& o) {
     Launch probe = launch;
     probe.angle_deg = 45;
     validate(probe);
+    if (auto a = newton_optimum(launch, optimum_guess(launch, m, o), m, o)) return {*a, range_at(launch, *a, m, o)};
+    // bracketing: Brent, then the root of the five-point dL/dtheta by TOMS 748
     auto negL = [&](double a) { return -range_at(launch, a, m, o); };
     std::uintmax_t iters = 200;
     auto [a0, negL0] = boost::math::tools::brent_find_minima(negL, 1e-6, 90.0 - 1e-6, std::numeric_limits<double>::digits / 2, iters);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <span>
 #include <thread>
 #include <vector>
 
+#include "midair/batch.hpp"
 #include "midair/error.hpp"
 
 namespace midair {
@@ -28,15 +30,43 @@ void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std
             for (double k : {spec.k.start, spec.k.stop}) solve({v, a, k, spec.g}, spec.model, spec.options);
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t n = spec.size(), nA = spec.angle.count, nK = spec.k.count;
-    const std::size_t block = 8192;
+    const std::size_t block = 65536;  // points a block: threads start and join once per block
     std::vector<SweepPoint> buf(std::min(n, block));
+    std::vector<std::vector<double>> scratch(threads);  // the batch path's arrays, per thread
+    std::vector<std::vector<LaneStatus>> scratch_status(threads);
     for (std::size_t first = 0; first < n; first += block) {
         const std::size_t m = std::min(block, n - first);
-        auto work = [&](std::size_t lo, std::size_t hi) {
+        auto work = [&](unsigned t, std::size_t lo, std::size_t hi) {
             for (std::size_t j = lo; j < hi; ++j) {
                 std::size_t i = first + j;
-                Launch l{spec.v0.at(int(i / (nA * nK))), spec.angle.at(int(i / nK % nA)), spec.k.at(int(i % nK)), spec.g};
-                buf[j] = {l, solve(l, spec.model, spec.options)};
+                buf[j].launch = Launch{spec.v0.at(int(i / (nA * nK))), spec.angle.at(int(i / nK % nA)), spec.k.at(int(i % nK)), spec.g};
+            }
+            if (spec.model != Model::analytic) {
+                for (std::size_t j = lo; j < hi; ++j) buf[j].result = solve(buf[j].launch, spec.model, spec.options);
+                return;
+            }
+            // the analytic model through the batch path (SIMD lanes), structure of arrays
+            const std::size_t len = hi - lo;
+            std::vector<double>& a = scratch[t];  // allocated once: no page faults per block
+            std::vector<LaneStatus>& st = scratch_status[t];
+            a.resize(10 * len);
+            st.resize(len);
+            auto col = [&](int c) { return std::span<double>(a.data() + c * len, len); };
+            for (std::size_t j = 0; j < len; ++j)
+                col(0)[j] = buf[lo + j].launch.v0, col(1)[j] = buf[lo + j].launch.angle_deg, col(2)[j] = buf[lo + j].launch.k;
+            solve_batch({col(0), col(1), col(2), spec.g}, {col(3), col(4), col(5), col(6), col(7), col(8), col(9), st}, Model::analytic, 1,
+                        spec.options);
+            for (std::size_t j = 0; j < len; ++j) {
+                Characteristics& c = buf[lo + j].result;
+                if (st[j] != LaneStatus::ok) {
+                    c = solve(buf[lo + j].launch, spec.model, spec.options);  // throws the lane's invalid_input
+                    continue;
+                }
+                c.model = Model::analytic;
+                c.range = col(3)[j], c.apex_x = col(4)[j], c.max_height = col(5)[j], c.flight_time = col(6)[j];
+                c.ascent_time = col(7)[j], c.impact_angle = col(8)[j];
+                if (std::isinf(col(9)[j])) c.asymptote_x.reset();
+                else c.asymptote_x = col(9)[j];
             }
         };
         // an exception in a worker (none is expected after the corner check) is carried to
@@ -44,7 +74,7 @@ void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std
         std::vector<std::exception_ptr> errors(threads);
         auto guarded = [&](unsigned t, std::size_t lo, std::size_t hi) {
             try {
-                work(lo, hi);
+                work(t, lo, hi);
             } catch (...) {
                 errors[t] = std::current_exception();
             }

@@ -396,11 +396,16 @@ TEST(Cli, SweepContourNomogram) {
     int rows = 0;
     while (std::getline(ss, line)) ++rows;
     EXPECT_EQ(rows, 250000);
-    // a row read back equals solve at the same point (numbers round-trip exactly)
+    // a row read back agrees with solve at the same point: the analytic sweep runs on the
+    // batch path's SIMD lanes, within 64 eps of the scalar model (tests/test_batch.cpp)
     RunResult one = run("solve --v0 50 --angle 1 --k 1e-4 --format json");
     auto j = nlohmann::json::parse(one.out);
     std::string first = s.out.substr(s.out.find('\n') + 1, s.out.find('\n', s.out.find('\n') + 1) - s.out.find('\n') - 1);
-    EXPECT_NE(first.find(fmt_args("%s", j["range"].dump().c_str())), std::string::npos) << first << " vs " << j["range"].dump();
+    std::vector<double> row;
+    std::stringstream rs(first);
+    for (std::string cell; std::getline(rs, cell, ',');) row.push_back(std::stod(cell));
+    ASSERT_EQ(row.size(), 10u) << first;
+    EXPECT_NEAR(row[3] / j["range"].get<double>(), 1, 64 * 2.220446049250313e-16) << first << " vs " << j["range"].dump();
     expect_usage_error("sweep --v0 50 --angle 1:89 --k 0.001", "--angle", "start:stop:count");
     expect_usage_error("sweep --v0 50 --angle 1:95:10 --k 0.001", "--angle", "95");
     expect_usage_error("sweep --v0 50 --angle 10 --k 0:1:5:log", "--k", "log");

@@ -3,6 +3,9 @@
 // (tests/data/optimal_reference.csv), and round trips through solve().
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <limits>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -34,6 +37,7 @@ TEST(Optimal, AgainstHighPrecisionOptimization) {
     std::ifstream in(std::string(MIDAIR_TEST_DATA) + "/optimal_reference.csv");
     std::string line;
     int n = 0;
+    double worst_angle = 0, worst_range = 0;
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#' || line.rfind("case", 0) == 0) continue;
         std::stringstream ss(line);
@@ -45,10 +49,16 @@ TEST(Optimal, AgainstHighPrecisionOptimization) {
         std::getline(ss, angle, ',');
         std::getline(ss, range, ',');
         auto o = optimal_angle({std::stod(v0), 45, std::stod(k), 9.81}, *parse_model(model));
-        EXPECT_NEAR(o.angle, std::stod(angle), 1e-6) << name << " " << model;
-        EXPECT_NEAR(o.range / std::stod(range), 1.0, 1e-9) << name << " " << model;
+        // Newton on the five-point dL/dtheta stops within ~1e-13 rad of its root, whose
+        // truncation and rounding errors are ~1e-13 relative: 1e-9 deg leaves a factor of
+        // ~10 over the measured worst (printed)
+        EXPECT_NEAR(o.angle, std::stod(angle), 1e-9) << name << " " << model;
+        EXPECT_NEAR(o.range / std::stod(range), 1.0, 1e-14) << name << " " << model;
+        worst_angle = std::max(worst_angle, std::fabs(o.angle - std::stod(angle)));
+        worst_range = std::max(worst_range, std::fabs(o.range / std::stod(range) - 1));
         ++n;
     }
+    std::printf("optimal vs mpmath: worst angle %.2g deg, range %.2g relative (%d cases)\n", worst_angle, worst_range, n);
     EXPECT_GE(n, 8);
 }
 
@@ -142,11 +152,26 @@ TEST(Sweep, EqualsSolvePointByPoint) {
     EXPECT_EQ(got[0].launch.k, 1e-4);
     EXPECT_EQ(got[4].launch.k, 1e-2);  // log axis ends exactly at stop
     EXPECT_EQ(got[5].launch.angle_deg, 1 + 88.0 / 6);
+    // the analytic sweep runs on the batch path's SIMD lanes: within its budget of 64 eps
+    // of the scalar model (tests/test_batch.cpp)
+    const double tol = 64 * std::numeric_limits<double>::epsilon();
     for (const auto& p : got) {
         auto c = solve_analytic(p.launch);
-        EXPECT_EQ(c.range, p.result.range);
-        EXPECT_EQ(c.asymptote_x, p.result.asymptote_x);
+        EXPECT_NEAR(p.result.range / c.range, 1, tol);
+        EXPECT_NEAR(p.result.flight_time / c.flight_time, 1, tol);
+        ASSERT_EQ(c.asymptote_x.has_value(), p.result.asymptote_x.has_value());
+        EXPECT_NEAR(*p.result.asymptote_x / *c.asymptote_x, 1, tol);
     }
+    // other models: each point is solve() itself
+    s.model = Model::exact;
+    s.v0.count = s.angle.count = s.k.count = 2;
+    got.clear();
+    sweep(s, 2, [&](std::span<const SweepPoint> b) {
+        got.insert(got.end(), b.begin(), b.end());
+        return true;
+    });
+    ASSERT_EQ(got.size(), 8u);
+    for (const auto& p : got) EXPECT_EQ(solve_exact(p.launch).range, p.result.range);
 }
 
 TEST(Sweep, StopsWhenTheSinkSaysSoAndValidatesCorners) {
