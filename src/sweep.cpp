@@ -30,7 +30,7 @@ void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std
             for (double k : {spec.k.start, spec.k.stop}) solve({v, a, k, spec.g}, spec.model, spec.options);
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t n = spec.size(), nA = spec.angle.count, nK = spec.k.count;
-    const std::size_t block = 65536;  // points a block: threads start and join once per block
+    const std::size_t block = sweep_block;  // threads start and join once per block
     std::vector<SweepPoint> buf(std::min(n, block));
     std::vector<std::vector<double>> scratch(threads);  // the batch path's arrays, per thread
     std::vector<std::vector<LaneStatus>> scratch_status(threads);

@@ -178,13 +178,13 @@ TEST(Sweep, StopsWhenTheSinkSaysSoAndValidatesCorners) {
     SweepSpec s;
     s.v0 = {50, 50, 1, false};
     s.angle = {1, 89, 100, false};
-    s.k = {1e-4, 1e-2, 200, false};
+    s.k = {1e-4, 1e-2, 1000, false};  // 100 000 points: more than one block
     std::size_t seen = 0;
     sweep(s, 2, [&](std::span<const SweepPoint> b) {
         seen += b.size();
         return false;
     });
-    EXPECT_EQ(seen, 8192u);  // one block
+    EXPECT_EQ(seen, sweep_block);  // one block
     s.k.stop = 1e9;          // k v0^2 beyond the domain at a corner
     EXPECT_THROW(sweep(s, 2, [](auto) { return true; }), invalid_input);
     // a model's own limit (rk4 unstable at 1 ms for a shuttlecock at 1e4 m/s) is found at

@@ -2,6 +2,8 @@
 // the paper's Figure 5, accuracy maps, parameter studies), on several threads.
 #pragma once
 
+#include <cstddef>
+
 #include <functional>
 #include <span>
 
@@ -32,6 +34,9 @@ struct SweepPoint {
     Launch launch;
     Characteristics result;
 };
+
+/// Points per block handed to the sink (the last block may be shorter).
+inline constexpr std::size_t sweep_block = 65536;
 
 /// Evaluates every grid point in the order v0 (outermost), angle, k (innermost), on
 /// `threads` threads (0: all hardware threads), in blocks; sink receives each block in
