@@ -53,11 +53,12 @@ if(MIDAIR_SIMD)
   # xsimd is header-only; its CMake package would also link xtl, which midair does not use
   find_path(MIDAIR_XSIMD_INCLUDE xsimd/xsimd.hpp REQUIRED)
   target_sources(midair PRIVATE src/batch_sse2.cpp src/batch_avx2.cpp src/batch_avx512.cpp)
-  set_source_files_properties(src/batch_sse2.cpp PROPERTIES COMPILE_OPTIONS "-msse2;-ffp-contract=off")
-  set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
-  # GCC 12's avx512fintrin.h trips -Wuninitialized on its own _mm512_undefined_pd() idiom
-  set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS
-    "-mavx512f;-ffp-contract=off;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  # -Wno-(maybe-)uninitialized: false positives inside system headers inlined here (GCC 12's
+  # avx512fintrin.h _mm512_undefined_pd(), xsimd's scalar __ieee754_rem_pio2 at -O2 -g)
+  set(MIDAIR_SIMD_FLAGS -ffp-contract=off -Wno-uninitialized -Wno-maybe-uninitialized)
+  set_source_files_properties(src/batch_sse2.cpp PROPERTIES COMPILE_OPTIONS "-msse2;${MIDAIR_SIMD_FLAGS}")
+  set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${MIDAIR_SIMD_FLAGS}")
+  set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;${MIDAIR_SIMD_FLAGS}")
   target_compile_definitions(midair PRIVATE MIDAIR_HAVE_SIMD)
   target_include_directories(midair SYSTEM PRIVATE ${MIDAIR_XSIMD_INCLUDE})
 endif()
