@@ -1,9 +1,11 @@
 // One instruction set's SIMD lanes of the analytic model, included by src/batch_<isa>.cpp
 // after defining MIDAIR_SIMD_NS (a namespace of its own), MIDAIR_SIMD_ARCH (the xsimd
-// architecture) and MIDAIR_SIMD_FN (the entry point declared in batch_simd.hpp). Each such
+// architecture), MIDAIR_SIMD_FN and MIDAIR_SIMD_EXACT_FN (the entry points declared in
+// batch_simd.hpp and exact_kernel.hpp). Each such
 // file is compiled with its own -m flags (CMakeLists.txt); batch.cpp dispatches at run time.
 #include "analytic_simd.hpp"
 #include "batch_simd.hpp"
+#include "exact_simd.hpp"
 
 namespace midair::detail {
 
@@ -13,6 +15,10 @@ std::size_t MIDAIR_SIMD_FN(const double* v0, const double* deg, const double* k,
     const std::size_t m = n / W * W;
     MIDAIR_SIMD_NS::analytic_lanes<xsimd::MIDAIR_SIMD_ARCH>(v0, deg, k, g, out, valid, m, cos89, g89);
     return m;
+}
+
+void MIDAIR_SIMD_EXACT_FN(const ExactPiece& P, double a, double b, const double* x20, const double* w20, double* out) {
+    MIDAIR_SIMD_NS::exact_piece<xsimd::MIDAIR_SIMD_ARCH>(P, a, b, x20, w20, out);
 }
 
 }  // namespace midair::detail

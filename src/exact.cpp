@@ -24,6 +24,8 @@
 
 #include "angles.hpp"
 #include "midair/analytic.hpp"
+#include "exact_kernel.hpp"
+#include "midair/batch.hpp"
 #include "midair/error.hpp"
 #include "series.hpp"
 
@@ -64,10 +66,50 @@ struct V3 {
     V3& operator+=(const V3& o) { return *this = *this + o; }
 };
 
+/// The SIMD kernel of a quadrature piece for the instruction set in use (midair/batch.hpp:
+/// batch_isa()), or null: then the scalar integrand is used.
+detail::ExactPieceFn simd_piece() {
+#if defined(MIDAIR_HAVE_SIMD)
+    switch (batch_isa()) {
+        case SimdIsa::avx512: return detail::exact_piece_avx512;
+        case SimdIsa::avx2: return detail::exact_piece_avx2;
+        case SimdIsa::sse2: return detail::exact_piece_sse2;
+        default: return nullptr;
+    }
+#else
+    return nullptr;
+#endif
+}
+
+/// Boost's 20 nodes and weights with both signs listed, for the SIMD kernels
+struct Nodes20 {
+    double x[20], w[20];
+};
+const Nodes20& nodes20() {
+    static const Nodes20 n = [] {
+        Nodes20 r{};
+        for (std::size_t i = 0; i < 10; ++i) {
+            r.x[i] = GL::abscissa()[i], r.x[10 + i] = -GL::abscissa()[i];
+            r.w[i] = r.w[10 + i] = GL::weights()[i];
+        }
+        return r;
+    }();
+    return n;
+}
+
 /// The 20-point Gauss-Legendre rule on [a, b] with Boost's nodes (20 is even: the nodes
-/// come in pairs +-x, none at the centre).
+/// come in pairs +-x, none at the centre). With `lanes` (the same integrand described for
+/// the SIMD kernels) and a SIMD instruction set in use, the 20 values are computed on
+/// vector lanes instead (exact_simd.hpp): the same integrand to an ulp or two.
 template <class F>
-V3 gauss_legendre(F f, double a, double b) {
+V3 gauss_legendre(F f, double a, double b, const detail::ExactPiece* lanes = nullptr) {
+    if (lanes) {
+        if (auto fn = simd_piece()) {
+            double o[3];
+            fn(*lanes, a, b, nodes20().x, nodes20().w, o);
+            return {o[0], o[1], o[2]};
+        }
+    }
     const auto& x = GL::abscissa();
     const auto& w = GL::weights();
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);
@@ -79,7 +121,7 @@ V3 gauss_legendre(F f, double a, double b) {
 /// Integral of f over [a, b], pieces graded away from the singular point s outside the
 /// interval (s <= a: pieces grow from a; s >= b: they grow from b).
 template <class F>
-V3 graded(F f, double a, double b, double s) {
+V3 graded(F f, double a, double b, double s, const detail::ExactPiece* lanes = nullptr) {
     V3 sum;
     if (!(b > a)) return sum;
     const double min_len = (b - a) * 1e-12;  // s on the interval's end: still terminates
@@ -87,14 +129,14 @@ V3 graded(F f, double a, double b, double s) {
         for (double lo = a; lo < b;) {
             double hi = lo + std::max(lo - s, min_len);
             if (hi > b || b - hi < 0.25 * (hi - lo)) hi = b;
-            sum += gauss_legendre(f, lo, hi);
+            sum += gauss_legendre(f, lo, hi, lanes);
             lo = hi;
         }
     } else {
         for (double hi = b; hi > a;) {
             double lo = hi - std::max(s - hi, min_len);
             if (lo < a || lo - a < 0.25 * (hi - lo)) lo = a;
-            sum += gauss_legendre(f, lo, hi);
+            sum += gauss_legendre(f, lo, hi, lanes);
             hi = lo;
         }
     }
@@ -140,7 +182,8 @@ double asymptote_tail(const Flight& F, double W2, double psid, double th0r) {
         return V3{2 * u * W2 / F.den_down_sc(std::cos(psi), std::sin(psi)), 0, 0};
     };
     const double mid = 0.5 * ub;
-    return (graded(f, 0.0, mid, -0.5 * std::sqrt(a)) + graded(f, mid, ub, std::sqrt(pi / 2 + th0r))).x / F.g;
+    const detail::ExactPiece lanes{detail::ExactPiece::tail, F.V0, F.s0, F.c0, 0, 0, F.p, F.P1, W2};
+    return (graded(f, 0.0, mid, -0.5 * std::sqrt(a), &lanes) + graded(f, mid, ub, std::sqrt(pi / 2 + th0r), &lanes)).x / F.g;
 }
 
 /// With wind, V(theta) of (2) no longer holds (drag acts on the air-relative velocity);
@@ -272,7 +315,8 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
         double V2 = W2 / den;
         return V3{V2, V2 * tn, V0 * c0 / (std::sqrt(den) * cs)};
     };
-    const V3 up = graded(up_f, 0.0, th0r, s_up);
+    const detail::ExactPiece up_lanes{detail::ExactPiece::up, V0, s0, c0, F.u0, std::sqrt(1 + F.u0 * F.u0), p, F.P1, W2};
+    const V3 up = graded(up_f, 0.0, th0r, s_up, &up_lanes);
     const double x_a = up.x / g, H = up.y / g, t_a = up.t / g;  // H: the rise above the launch
     check_drop(H);
     const double drop = H + h0;  // from the apex down to the landing level
@@ -303,11 +347,12 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     // Pieces are graded away from both: from the lower end of [lo, hi] away from s_lo,
     // from the upper end away from s_hi, meeting in the middle.
     const double s_lo = by_psi ? 0.0 : -th0r, s_hi = by_psi ? pi / 2 + th0r : pi / 2;
+    const detail::ExactPiece down_lanes{by_psi ? detail::ExactPiece::down_psi : detail::ExactPiece::down_phi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
     auto piecewise = [&](double lo, double hi) {
         // one piece when it is no longer than its distance to both singular points
-        if (hi - lo <= std::min(lo - s_lo, s_hi - hi)) return gauss_legendre(down_f, lo, hi);
+        if (hi - lo <= std::min(lo - s_lo, s_hi - hi)) return gauss_legendre(down_f, lo, hi, &down_lanes);
         double mid = 0.5 * (lo + hi);
-        return graded(down_f, lo, mid, s_lo) + graded(down_f, mid, hi, s_hi);
+        return graded(down_f, lo, mid, s_lo, &down_lanes) + graded(down_f, mid, hi, s_hi, &down_lanes);
     };
     // (1/g) times the integral from the apex (phi = 0) to v
     auto descent = [&](double v) { return (by_psi ? piecewise(v, pi / 2) : piecewise(0.0, v)) * (1 / g); };

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "midair/batch.hpp"
 #include "midair/exact.hpp"
 #include "reference.hpp"
 
@@ -14,16 +16,27 @@ using namespace midair;
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 // The contract: 1e-10 relative on L, x_a, H, T, t_a, theta_d and 1e-8 on x_as.
-// Measured here: a few eps on the six and 1e-13 on x_as (the tanh-sinh tail integral).
+// Measured here: a few eps on the six and 1.2e-13 on x_as (near the vertical, where the
+// reference's own quadrature is hardest).
 // The assertions keep the contract with a factor of 10 to spare: a regression of the
 // quadrature (a missed boundary layer, a lost digit near 90 deg) exceeds them at once.
 constexpr double tol_main = 1e-11;
 constexpr double tol_asymptote = 1e-9;
 
+// On every instruction set this CPU runs: the quadrature's integrands are evaluated on
+// SIMD lanes (or by the scalar code for SimdIsa::scalar), and each must meet the contract.
 TEST(ExactReference, EveryCaseEveryOutput) {
     ASSERT_GT(test::read_reference("exact_reference.csv").size(), 100u);
-    auto worst = test::compare_with_reference("exact_reference.csv", solve_exact, [](int i) { return i == 6 ? tol_asymptote : tol_main; });
-    for (int i = 0; i < 7; ++i) std::printf("exact vs 30-digit solution: worst %-12s %.3g (%.1f eps)\n", test::names[i], worst[i], worst[i] / eps);
+    const SimdIsa best = set_batch_isa(SimdIsa::avx512);
+    for (SimdIsa isa : {SimdIsa::scalar, SimdIsa::sse2, SimdIsa::avx2, SimdIsa::avx512}) {
+        if (static_cast<int>(isa) > static_cast<int>(best)) continue;
+        set_batch_isa(isa);
+        SCOPED_TRACE(to_string(isa));
+        auto worst = test::compare_with_reference("exact_reference.csv", solve_exact, [](int i) { return i == 6 ? tol_asymptote : tol_main; });
+        for (int i = 0; i < 7; ++i)
+            std::printf("exact (%s) vs 30-digit solution: worst %-12s %.3g (%.1f eps)\n", to_string(isa), test::names[i], worst[i], worst[i] / eps);
+    }
+    set_batch_isa(best);
 }
 
 }  // namespace

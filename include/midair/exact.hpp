@@ -9,8 +9,14 @@
 // large p = k V0^2, and -90 deg, which does for near-vertical throws), each piece no
 // longer than its distance to them, so that the rule is exact to rounding; one pass
 // evaluates x, y and t together. The impact angle solves y(theta_d) = 0 by bracketed
-// Newton iteration (Boost.Math), with dy/dtheta = -V^2 tan(theta)/g, integrating only
-// between successive iterates; the asymptote is x(-90 deg), by tanh-sinh quadrature.
+// Newton iteration (Boost.Math) from the analytic model's angle, with dy/dtheta =
+// -V^2 tan(theta)/g; x, y and t are carried from iterate to iterate, so each step (and the
+// bracket search, and the final x and t) integrates only between successive iterates. The
+// asymptote is x(-90 deg): the rest of the descent in psi = u^2 (psi from the vertical),
+// which smooths the integrand's psi^2 log(psi) at the vertical, by the same graded rule.
+// The 20 values of a piece are computed on SIMD lanes (xsimd, the instruction set of
+// midair/batch.hpp's batch_isa()), the scalar integrands where none is built or chosen.
+// No allocation in the hot path.
 // The vertical throw (theta0 = 90) and k = 0 have closed forms, used there (with a launch
 // height too). With wind (Launch::wind != 0) formula (2) does not hold; the exact model
 // then integrates the Cartesian equations with Boost.Odeint's Dormand-Prince 5(4) at

@@ -6,11 +6,17 @@
 // validate the others (midair::invalid_input). L is increasing in V0, decreasing in k, and
 // unimodal in theta0 for every model, which is what the bracketing relies on.
 //
-// Accuracy: the optimal angle is located by Boost's Brent minimizer and then refined as
-// the root of dL/dtheta0 (five-point central difference, step 1e-3 rad: truncation
-// ~1e-13 relative, rounding ~1e-13) by TOMS 748, which fixes the angle to ~1e-10 deg
-// where Brent alone stops at ~sqrt(eps) ~ 1e-6 deg on a flat maximum. Roots in angle,
-// speed and drag are solved by TOMS 748 to a bracket of a few ulps.
+// The optimal angle: Newton's method on dL/dtheta0 = 0 with central differences of step
+// 1e-3 rad (three points while the step is large, then five: truncation ~1e-13 relative,
+// rounding ~1e-13), from a start that is already close: for the analytic model the vertex
+// of a parabola through the best of 16 angles evaluated in one SIMD batch (and each
+// Newton step's five points in one batch), for the other models the analytic optimum
+// (within ~0.2 deg, Table 2). Where Newton cannot proceed (L not concave at an iterate, a
+// step over 10 deg, an iterate within 2 steps of 0 or 90 deg), Boost's Brent minimizer
+// and TOMS 748 on the five-point dL/dtheta0 take over. Measured against an mpmath
+// optimization: within 3.2e-10 deg (tests/test_optimize.cpp), where Brent alone stops at
+// ~sqrt(eps) ~ 1e-6 deg on a flat maximum. Roots in angle, speed and drag are solved by
+// TOMS 748 to a bracket of a few ulps.
 #pragma once
 
 #include <optional>
