@@ -135,7 +135,10 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
         }
     };
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 64)));  // >= 64 lanes a thread
+    // a thread costs ~100 us to start and join here (docs/performance.md): worth it when its
+    // share takes longer, i.e. >= 8192 SIMD analytic lanes or >= 64 lanes of the other models
+    const std::size_t min_lanes = model == Model::analytic && isa != SimdIsa::scalar ? 8192 : 64;
+    threads = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / min_lanes)));
     try {
         std::vector<std::jthread> pool;
         const std::size_t per = ((n + threads - 1) / threads + 7) / 8 * 8;  // whole vectors a thread

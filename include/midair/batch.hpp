@@ -53,8 +53,9 @@ unsigned simd_width(SimdIsa isa) noexcept;
 /// "scalar", "sse2", "avx2", "avx512".
 const char* to_string(SimdIsa isa) noexcept;
 
-/// Evaluates n = min(input sizes, output sizes) lanes on `threads` threads (0: all
-/// hardware threads) and returns n. Never throws: an invalid lane (NaN, infinity, outside
+/// Evaluates n = min(input sizes, output sizes) lanes on up to `threads` threads (0: all
+/// hardware threads; fewer where a thread would get less work than it costs to start:
+/// under 8192 SIMD analytic lanes, or 64 lanes of another model) and returns n. Never throws: an invalid lane (NaN, infinity, outside
 /// the domain, an rk4 step beyond its stability limit) gets NaN outputs and
 /// LaneStatus::invalid_input, and the other lanes are unaffected.
 std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model model, unsigned threads = 1,
