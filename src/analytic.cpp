@@ -76,11 +76,11 @@ double G(double a) { return log1p_ratio(-a); }
 double gfun(double v) { return v / (std::sqrt(1 + v * v) + v) + std::asinh(v); }
 
 /// Second divided difference g[u, u, v] of gfun, Delta = v - u given separately (exact),
-/// gv = gfun(v) precomputed.
+/// gv = gfun(v) precomputed, asinh_u = asinh(u) (shared with the caller).
 /// For |Delta| < 1/2 (only near theta0 = 88 deg, u ~ 57) by Taylor's series about u, where
 /// the n-th term is below 720 Delta^5 / (5040 S^7) < 1e-17 by the seventh derivative;
 /// otherwise directly, losing about eps u / |Delta| < 1e-13 relative.
-double gdd(double u, double gv, double Delta) {
+double gdd(double u, double asinh_u, double gv, double Delta) {
     double S = std::sqrt(1 + u * u);
     if (std::fabs(Delta) < 0.5) {
         double S2 = S * S, d = Delta;
@@ -93,7 +93,7 @@ double gdd(double u, double gv, double Delta) {
         return g2 / 2 + d * (f3 / 6 + d * (f4 / 24 + d * (f5 / 120 + d * (f6 / 720 + d * f7 / 5040))));
     }
     double g1 = 2 / (S + u);  // g'(u)
-    double gdiv = (gv - gfun(u)) / Delta;
+    double gdiv = (gv - (u / (S + u) + asinh_u)) / Delta;  // gfun(u) = u / (S + u) + asinh(u)
     return (gdiv - g1) / Delta;
 }
 
@@ -126,7 +126,9 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     const double s0 = t0.s, c0 = t0.c;
     const double p = launch.k * V0 * V0;
 
-    const double A = c0 == 0 ? 0 : c0 * c0 * (s0 < 0.5 ? std::atanh(s0) : std::log1p(s0) - std::log(c0));
+    // atanh(s0) = log((1 + s0)/c0) = log1p(s0 (1 + s0/(1 + c0)) / c0): a sum of positive
+    // terms (1 - c0 = s0^2/(1 + c0)), one call, accurate from 0 to 90 deg
+    const double A = c0 == 0 ? 0 : c0 * c0 * std::log1p(s0 * (1 + s0 / (1 + c0)) / c0);
     const double Ah = A / s0;  // atanh and log1p are accurate to an ulp or two, so is A/s0
     const double W = alpha2_s0sq(s0, c0, A);
     const double alpha2 = W / (s0 * s0);
@@ -139,6 +141,7 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     // ---- ascending branch: H, x_a, t_a (formulas (4))
     const double E1 = 2 * p * A / P1, E2 = p * W / P1;
     const double sq = std::sqrt(E1 * E1 + 4 * E2);
+    double l2 = -1;  // log1p(a2), when needed (by both G(a1) and x_a's ratio)
     const double a1 = (E1 + sq) / 2;
     const double a2 = E1 + sq > 0 ? 2 * E2 / (E1 + sq) : 0;
     double Gdd;
@@ -146,13 +149,14 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
         Gdd = detail::log_dd_series(E1, -E2, a1);
     } else {
         // G(a1) = (log P1 + log1p(a2))/a1 by (1 - a1)(1 + a2) = 1/P1: no 1 - a1 to lose
-        double l2 = std::log1p(a2);
+        l2 = std::log1p(a2);
         Gdd = ((logP1 + l2) / a1 - log1p_ratio(a2)) / (a1 + a2);
     }
     const double H = V02g * s0 * s0 * Gdd / P1;
 
     const double w2 = p * (p * A * A + W * P1) / ((1 + p * s0) * (1 + p * s0));
-    const double xa_ratio = w2 < 0.25 ? atan_ratio(-w2) : (std::log1p(a2) + 0.5 * logP1) / std::sqrt(w2);
+    if (w2 >= 0.25 && l2 < 0) l2 = std::log1p(a2);
+    const double xa_ratio = w2 < 0.25 ? atan_ratio(-w2) : (l2 + 0.5 * logP1) / std::sqrt(w2);
     const double xi_a = V02g * s0 * xa_ratio / (1 + p * s0);  // x_a / c0
     const double x_a = c0 * xi_a;
 
@@ -218,13 +222,14 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
         const Tan89& T89 = tan89();
         // tan 89 - u1 = sin(89 deg - theta1) / (cos 89 deg cos theta1), no cancellation
         const double Delta = std::sin((44 - launch.angle_deg / 2) * (std::numbers::pi / 180)) / (T89.cos89 * c1);
-        const double gd = gdd(u1, T89.g89, Delta);
+        const double asinh_u1 = std::asinh(u1);
+        const double gd = gdd(u1, asinh_u1, T89.g89, Delta);
         const double beta2 = 1 + gd;
         // With beta1 + 2 beta2 u1 = 2/c1 (beta's definition) the argument of F is
         //   m = c1^2 (4 q beta2 - beta1^2)/4 = c1^2 beta2 (P1/c + f1) - 1,
         // so 1 + m = beta2 (P1 / (4 p s1^2) + s1 + c1^2 asinh(u1)), a sum of positive terms
         // (c1^2 / c = 1 / (4 p s1^2) because c1 / c0 = 1 / (2 s1)).
-        const double onep_m = beta2 * (P1 / (4 * p * s1 * s1) + s1 + c1 * c1 * std::asinh(u1));
+        const double onep_m = beta2 * (P1 / (4 * p * s1 * s1) + s1 + c1 * c1 * asinh_u1);
         res.asymptote_x = c0 * xi1 + V02g * c1 * atan_ratio_1pm(onep_m) / p;
     }
 }
