@@ -116,13 +116,13 @@ TEST(Batch, OtherModelsEqualScalarLaneByLane) {
 }
 
 // Analytic lanes against the scalar analytic model over the whole domain, every ISA.
-// Budget (measured worst in the comment of each output, over 20 000 lanes of the domain
-// on this machine's AVX-512, AVX2 and SSE2): the kernels evaluate the same formulas with
-// xsimd's transcendental functions (about 1 ulp each, like glibc's) and one different
-// identity for atanh(s0); each output passes through 5-20 such functions, so a few tens of
-// eps are expected where the formulas amplify a rounding (near the asymptote's
-// 0/0 at theta0 = 88 deg). The budget is 64 eps on every output, i.e. still 1e-14
-// relative, far inside the model's contract of 1e-11 (midair/analytic.hpp).
+// The kernels evaluate the same formulas and identities with xsimd's transcendental
+// functions (about 1 ulp each, like glibc's, but not the same ulp) and sum the series near
+// 0 in Horner form; each output passes through 5-20 such functions, and where the formulas
+// amplify a rounding (H, theta_d at tiny angles under heavy drag) a few more eps appear.
+// Measured worst over 20 011 lanes (printed; identical on SSE2, AVX2, AVX-512): 4, 4, 8,
+// 4, 3, 7.5, 3 eps on L, x_a, H, T, t_a, theta_d, x_as. Budget: 64 eps on every output
+// (1.4e-14 relative), 8x the worst, far inside the model's contract of 1e-11.
 TEST(Batch, AnalyticLanesWithinUlpBudgetOfScalar) {
     const double budget = 64;
     for (SimdIsa isa : isas()) {
