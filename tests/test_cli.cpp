@@ -291,6 +291,15 @@ TEST(Cli, ImperialUnitsChangeNothingButUnits) {
     EXPECT_NE(text.out.find(" ft\n"), std::string::npos) << text.out;
     EXPECT_NE(text.out.find("90 mph"), std::string::npos) << text.out;
     expect_usage_error("solve --v0 90 --angle 30 --ball baseball --units metric", "--units", "imperial");
+    // air and balls: bare inputs in F and inHg, text in imperial units, JSON in SI
+    auto air_us = json_of("air --temperature 86 --pressure 25.84409 --humidity 40 --units imperial");
+    auto air_si = json_of("air --temperature 30 --pressure 87518.14209101001 --humidity 40");
+    EXPECT_NEAR(air_us["density"].get<double>() / air_si["density"].get<double>(), 1, 1e-12);  // 25.84409 inHg = 87518.14209101 Pa
+    RunResult at = run("air --altitude 3937.0079 --units imperial");  // 1200 m in ft
+    EXPECT_NE(at.out.find("lb/ft^3"), std::string::npos) << at.out;
+    RunResult bt = run("balls --units imperial");
+    EXPECT_NE(bt.out.find("mass oz"), std::string::npos) << bt.out;
+    EXPECT_NE(bt.out.find("5.115"), std::string::npos) << bt.out;  // the MLB ball, 0.145 kg
 }
 
 // fit: points written from the exact trajectory (no noise) come back as the launch; bad

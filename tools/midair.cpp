@@ -1204,7 +1204,8 @@ int main(int argc, char** argv) {
 
     auto* airc = app.add_subcommand("air", "air density and kinematic viscosity: standard atmosphere or from the weather");
     add_air_options(airc, air_args);
-    airc->add_option("--format", format_air, "text (default) | json");
+    airc->add_option("--format", format_air, "text (default) | json (SI: density kg/m^3, kinematic_viscosity m^2/s)");
+    add_units(airc);
     airc->footer("Examples:\n  midair air --altitude 1200\n  midair air --temperature 30 --pressure 87520 --humidity 40 --format json\n"
                  "  midair solve --v0 40 --angle 30 --ball baseball-mlb --altitude 1600   # Denver\n");
 
@@ -1212,7 +1213,8 @@ int main(int argc, char** argv) {
     auto* ballsc = app.add_subcommand("balls", "list the ball presets with k and V_term (data/balls.csv, sources cited)");
     ballsc->add_option("--rho", balls_rho, "air density for k, kg/m^3 (default 1.225)");
     ballsc->add_option("--g", balls_g, "gravity, m/s^2 (default 9.81)");
-    ballsc->add_option("--format", format_balls, "text (default) | json | csv");
+    ballsc->add_option("--format", format_balls, "text (default) | json | csv (SI)");
+    add_units(ballsc);
     ballsc->footer("Examples:\n  midair balls\n  midair balls --rho 1.0 --format csv\n  midair solve --v0 30 --angle 40 --ball soccer\n");
 
     auto* paper = app.add_subcommand("paper", "reproduce the paper's Table 1 and its single-number checks");
@@ -1255,7 +1257,7 @@ int main(int argc, char** argv) {
             if (!m) throw UsageError{fmt::format("--model = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", name)};
             return *m;
         };
-        for (auto* sub : {solve, compare, traj, optimal, angles, inverse})
+        for (auto* sub : {solve, compare, traj, optimal, angles, inverse, airc, ballsc})
             if (sub->parsed()) {
                 sub_name = "midair " + sub->get_name();
                 units.imperial = format_choice("--units", units_text, {"si", "imperial"}) == "imperial";
@@ -1272,6 +1274,11 @@ int main(int argc, char** argv) {
             if (format_air == "json")
                 out = json{{"density", air->density}, {"kinematic_viscosity", air->kinematic_viscosity}, {"temperature", air->temperature},
                            {"pressure", air->pressure}}.dump(2) + "\n";
+            else if (units.imperial)
+                out = fmt::format("  density              {:.6g} lb/ft^3 ({:.6g} kg/m^3)\n  kinematic viscosity  {:.6g} ft^2/s\n"
+                                  "  temperature          {:.2f} F\n  pressure             {:.4f} inHg\n",
+                                  air->density / 16.01846337396014, air->density, air->kinematic_viscosity / (0.3048 * 0.3048),
+                                  (air->temperature - 273.15) * 9 / 5 + 32, air->pressure / 3386.389);
             else
                 out = fmt::format("  density              {:.6g} kg/m^3\n  kinematic viscosity  {:.6g} m^2/s\n"
                                   "  temperature          {:.2f} K\n  pressure             {:.1f} Pa\n",
@@ -1284,18 +1291,24 @@ int main(int argc, char** argv) {
             if (!(rho > 0 && std::isfinite(rho))) throw UsageError{fmt::format("--rho = {}: must be a finite number > 0 (kg/m^3)", balls_rho)};
             if (!(g > 0 && g <= 1e4)) throw UsageError{fmt::format("--g = {}: must be a finite number in (0, 1e4] (m/s^2)", balls_g)};
             json arr = json::array();
-            std::string txt = fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12}{:>9}  {}\n", "name", "mass kg", "diam m", "c_d", "k s^2/m^2", "V_term", "source");
+            std::string txt = units.imperial
+                                  ? fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12}{:>9}  {}\n", "name", "mass oz", "diam in", "c_d", "k s^2/m^2", "Vt mph", "source")
+                                  : fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12}{:>9}  {}\n", "name", "mass kg", "diam m", "c_d", "k s^2/m^2", "V_term", "source");
             std::string csv = "name,mass,diameter,cd,k,vterm,source,note\n";
             for (const auto& b : midair::ball_presets()) {
                 arr.push_back({{"name", b.name}, {"k", b.k}, {"vterm", 1 / std::sqrt(b.k)}, {"source", b.note}, {"paper_preset", true}});
-                txt += fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12.6g}{:>9.2f}  {}\n", b.name, "-", "-", "-", b.k, 1 / std::sqrt(b.k), b.note);
+                txt += fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12.6g}{:>9.2f}  {}\n", b.name, "-", "-", "-", b.k, units.spd(1 / std::sqrt(b.k)), b.note);
                 csv += fmt::format("{},,,,{},{},{},paper preset\n", b.name, b.k, 1 / std::sqrt(b.k), b.note);
             }
             for (const auto& b : midair::balls()) {
                 double k = b.k(rho, g);
                 arr.push_back({{"name", b.name}, {"mass", b.mass}, {"diameter", b.diameter}, {"cd", b.cd}, {"k", k},
                                {"vterm", 1 / std::sqrt(k)}, {"source", b.source}, {"note", b.note}, {"paper_preset", false}});
-                txt += fmt::format("{:<18}{:>9.4g}{:>10.4g}{:>7.2f}{:>12.6g}{:>9.2f}  {}\n", b.name, b.mass, b.diameter, b.cd, k, 1 / std::sqrt(k), b.source);
+                if (units.imperial)
+                    txt += fmt::format("{:<18}{:>9.4g}{:>10.4g}{:>7.2f}{:>12.6g}{:>9.2f}  {}\n", b.name, b.mass / 0.028349523125, b.diameter / 0.0254, b.cd, k,
+                                       units.spd(1 / std::sqrt(k)), b.source);
+                else
+                    txt += fmt::format("{:<18}{:>9.4g}{:>10.4g}{:>7.2f}{:>12.6g}{:>9.2f}  {}\n", b.name, b.mass, b.diameter, b.cd, k, 1 / std::sqrt(k), b.source);
                 csv += fmt::format("{},{},{},{},{},{},{},{}\n", b.name, b.mass, b.diameter, b.cd, k, 1 / std::sqrt(k), b.source, b.note);
             }
             if (format_balls == "json") out = json{{"rho", rho}, {"g", g}, {"balls", arr}}.dump(2) + "\n";
