@@ -213,11 +213,11 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     } else if (c0 == 0) {
         res.asymptote_x = 0.0;
     } else {
-        // theta1 = 45 + theta0/2 deg; its complement (90 - theta0)/2 is exact in doubles
-        // (Sterbenz for theta0 >= 45), while 45 + theta0/2 would round to ulp(90) and
-        // cost c1 = cos(theta1) up to 1e-8 of its value within 1e-6 deg of vertical
-        const double half_comp = (90 - launch.angle_deg) / 2 * (std::numbers::pi / 180);
-        const double s1 = std::cos(half_comp), c1 = std::sin(half_comp);
+        // theta1 = 45 + theta0/2 deg by the half-angle formulas from s0, c0 (no call):
+        // s1 = sqrt((1 + s0)/2), c1 = sqrt((1 - s0)/2) = c0 / sqrt(2 (1 + s0)), the latter
+        // without the cancellation of 1 - s0, so c1 keeps c0's relative precision near
+        // vertical (45 + theta0/2 rounded to ulp(90) would cost c1 up to 1e-8 there)
+        const double s1 = std::sqrt(0.5 * (1 + s0)), c1 = c0 / (2 * s1);
         const double u1 = (1 + s0) / c0;
         const Tan89& T89 = tan89();
         // tan 89 - u1 = sin(89 deg - theta1) / (cos 89 deg cos theta1), no cancellation

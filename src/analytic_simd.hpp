@@ -228,8 +228,7 @@ struct Analytic {
         B xas(std::numeric_limits<double>::infinity());
         if (xsimd::any(drag)) {
             const B ps = sel(drag, p, B(1.0));
-            const auto hc = xsimd::sincos((90 - deg) / 2 * rad);
-            const B s1 = hc.second, c1 = hc.first;
+            const B s1 = xsimd::sqrt(0.5 * (1 + s0)), c1 = c0 / (2 * s1);  // half-angle formulas (analytic.cpp)
             const B u1 = (1 + s0) / cs;
             const B Delta = xsimd::sin((44 - deg / 2) * rad) / (cos89 * c1);
             const B asinh_u1 = xsimd::asinh(u1);
