@@ -101,11 +101,13 @@ struct Tan89 {
     double v89;    // tan 89 deg
     double cos89;  // cos 89 deg
     double g89;    // gfun(tan 89 deg)
+    double cos1, sin1;  // cos, sin 1 deg
 };
 const Tan89& tan89() {
     static const Tan89 t = [] {
         detail::SinCos sc = detail::sincos_deg(89);
-        return Tan89{sc.s / sc.c, sc.c, gfun(sc.s / sc.c)};
+        detail::SinCos one = detail::sincos_deg(1);
+        return Tan89{sc.s / sc.c, sc.c, gfun(sc.s / sc.c), one.c, one.s};
     }();
     return t;
 }
@@ -221,7 +223,10 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
         const double u1 = (1 + s0) / c0;
         const Tan89& T89 = tan89();
         // tan 89 - u1 = sin(89 deg - theta1) / (cos 89 deg cos theta1), no cancellation
-        const double Delta = std::sin((44 - launch.angle_deg / 2) * (std::numbers::pi / 180)) / (T89.cos89 * c1);
+        // sin(89 deg - theta1) = c1 cos 1 deg - s1 sin 1 deg: it cancels near theta0 = 88
+        // deg, but there Delta only enters the Taylor series of gdd, whose leading term does
+        // not depend on it, and beta2 = 1 + gdd takes gdd's error times |gdd| < 1e-3
+        const double Delta = (c1 * T89.cos1 - s1 * T89.sin1) / (T89.cos89 * c1);
         const double asinh_u1 = std::asinh(u1);
         const double gd = gdd(u1, asinh_u1, T89.g89, Delta);
         const double beta2 = 1 + gd;

@@ -144,8 +144,8 @@ struct Analytic {
     }
 
     /// Outputs of one batch. v0, deg, k must be valid (the caller masks invalid lanes).
-    /// tan89: tan 89 deg, cos89: cos 89 deg, g89: gfun(tan 89 deg) (as in analytic.cpp).
-    static void solve(const B& V0, const B& deg, const B& k, double g, double cos89, double g89, B* out) {
+    /// cos89: cos 89 deg, g89: gfun(tan 89 deg), cos1, sin1: of 1 deg (as in analytic.cpp).
+    static void solve(const B& V0, const B& deg, const B& k, double g, double cos89, double g89, double cos1, double sin1, B* out) {
         const B V02g = V0 * V0 / g;
         // sin, cos of theta0 (angles.hpp: cos as the sine of the complement above 45 deg)
         const M low = deg <= B(45.0);
@@ -230,7 +230,7 @@ struct Analytic {
             const B ps = sel(drag, p, B(1.0));
             const B s1 = xsimd::sqrt(0.5 * (1 + s0)), c1 = c0 / (2 * s1);  // half-angle formulas (analytic.cpp)
             const B u1 = (1 + s0) / cs;
-            const B Delta = xsimd::sin((44 - deg / 2) * rad) / (cos89 * c1);
+            const B Delta = (c1 * cos1 - s1 * sin1) / (cos89 * c1);  // sin(89 deg - theta1) (analytic.cpp)
             const B asinh_u1 = xsimd::asinh(u1);
             const B gd = gdd(u1, asinh_u1, g89, Delta);
             const B beta2 = 1 + gd;
@@ -245,7 +245,7 @@ struct Analytic {
 /// domain of midair/launch.hpp gets NaN outputs and valid[i] = 0 (else 1).
 template <class Arch>
 void analytic_lanes(const double* v0, const double* deg, const double* k, double g, double* const* out, unsigned char* valid,
-                    std::size_t n, double cos89, double g89) {
+                    std::size_t n, double cos89, double g89, double cos1, double sin1) {
     using B = xsimd::batch<double, Arch>;
     constexpr std::size_t W = B::size;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -258,7 +258,7 @@ void analytic_lanes(const double* v0, const double* deg, const double* k, double
         D = xsimd::select(ok, D, B(45.0));
         K = xsimd::select(ok, K, B(0.0));
         B res[7];
-        Analytic<B>::solve(V, D, K, g, cos89, g89, res);
+        Analytic<B>::solve(V, D, K, g, cos89, g89, cos1, sin1, res);
         for (int j = 0; j < 7; ++j) xsimd::select(ok, res[j], B(nan)).store_unaligned(out[j] + i);
         alignas(64) double okd[W];
         xsimd::select(ok, B(1.0), B(0.0)).store_aligned(okd);
