@@ -62,7 +62,7 @@ double alpha2_s0sq(double s0, double c0, double A) {
     double s2 = s0 * s0, pw = s0, sum = 0;
     for (int n = 1; n < 60; ++n) {
         pw *= s2;
-        double t = 2.0 * n * pw / (2 * n + 1);
+        double t = 2.0 * n * pw * detail::recip.r[2 * n + 1];
         sum += t;
         if (t < 0.125 * eps * sum) break;
     }

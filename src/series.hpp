@@ -13,6 +13,17 @@ namespace midair::detail {
 
 inline constexpr double eps = std::numeric_limits<double>::epsilon();
 
+/// 1/n for n < 128, so that the series below multiply instead of dividing (a division
+/// costs several multiplications of throughput; the product differs by at most an ulp)
+struct Reciprocals {
+    double r[128];
+    constexpr Reciprocals() : r{} {
+        r[0] = 0;
+        for (int n = 1; n < 128; ++n) r[n] = 1.0 / n;
+    }
+};
+inline constexpr Reciprocals recip{};
+
 /// F(m) = arctan(sqrt(m))/sqrt(m) for m > 0, atanh(sqrt(-m))/sqrt(-m) for -1 < m < 0,
 /// and 1 at m = 0. So arctan(b z)/b = z F(b^2 z^2) for b real or imaginary.
 inline double atan_ratio(double m) {
@@ -21,7 +32,7 @@ inline double atan_ratio(double m) {
         double term = 1, sum = 1;
         for (int n = 1; n < 40; ++n) {
             term *= -m;
-            double t = term / (2 * n + 1);
+            double t = term * recip.r[2 * n + 1];
             sum += t;
             if (std::fabs(t) < 0.25 * eps * std::fabs(sum)) break;
         }
@@ -41,8 +52,8 @@ inline double asinh_ratio(double z) {
         // asinh z / z = sum (-1)^n (2n)! / (4^n (n!)^2 (2n+1)) z^(2n)
         double z2 = z * z, coef = 1, sum = 1;
         for (int n = 1; n < 40; ++n) {
-            coef *= -z2 * (2.0 * n - 1) / (2.0 * n);
-            double t = coef / (2 * n + 1);
+            coef *= -z2 * (2.0 * n - 1) * recip.r[2 * n];
+            double t = coef * recip.r[2 * n + 1];
             sum += t;
             if (std::fabs(t) < 0.25 * eps * std::fabs(sum)) break;
         }
@@ -60,7 +71,7 @@ inline double log_dd_series(double e1, double e2, double r) {
     double sum = 0.5 + e1 / 3, bound = r;
     for (int m = 2; m < 80; ++m) {
         double h = e1 * hm1 - e2 * hm2;
-        sum += h / (m + 2);
+        sum += h * recip.r[m + 2];
         bound *= r;
         if ((m + 2) * bound < 0.125 * eps * std::fabs(sum)) break;
         hm2 = hm1;
