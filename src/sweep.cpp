@@ -1,6 +1,7 @@
 #include "midair/sweep.hpp"
 
 #include <algorithm>
+#include <barrier>
 #include <cmath>
 #include <exception>
 #include <span>
@@ -30,60 +31,89 @@ void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std
             for (double k : {spec.k.start, spec.k.stop}) solve({v, a, k, spec.g}, spec.model, spec.options);
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t n = spec.size(), nA = spec.angle.count, nK = spec.k.count;
-    const std::size_t block = sweep_block;  // threads start and join once per block
+    const std::size_t block = sweep_block;
     std::vector<SweepPoint> buf(std::min(n, block));
     std::vector<std::vector<double>> scratch(threads);  // the batch path's arrays, per thread
     std::vector<std::vector<LaneStatus>> scratch_status(threads);
-    for (std::size_t first = 0; first < n; first += block) {
-        const std::size_t m = std::min(block, n - first);
-        auto work = [&](unsigned t, std::size_t lo, std::size_t hi) {
-            for (std::size_t j = lo; j < hi; ++j) {
-                std::size_t i = first + j;
-                buf[j].launch = Launch{spec.v0.at(int(i / (nA * nK))), spec.angle.at(int(i / nK % nA)), spec.k.at(int(i % nK)), spec.g};
+    std::size_t first = 0, m = 0;  // the block in hand: points [first, first + m)
+    auto work = [&](unsigned t, std::size_t lo, std::size_t hi) {
+        for (std::size_t j = lo; j < hi; ++j) {
+            std::size_t i = first + j;
+            buf[j].launch = Launch{spec.v0.at(int(i / (nA * nK))), spec.angle.at(int(i / nK % nA)), spec.k.at(int(i % nK)), spec.g};
+        }
+        if (spec.model != Model::analytic) {
+            for (std::size_t j = lo; j < hi; ++j) buf[j].result = solve(buf[j].launch, spec.model, spec.options);
+            return;
+        }
+        // the analytic model through the batch path (SIMD lanes), structure of arrays
+        const std::size_t len = hi - lo;
+        std::vector<double>& a = scratch[t];  // allocated once: no page faults per block
+        std::vector<LaneStatus>& st = scratch_status[t];
+        a.resize(10 * len);
+        st.resize(len);
+        auto col = [&](int c) { return std::span<double>(a.data() + c * len, len); };
+        for (std::size_t j = 0; j < len; ++j)
+            col(0)[j] = buf[lo + j].launch.v0, col(1)[j] = buf[lo + j].launch.angle_deg, col(2)[j] = buf[lo + j].launch.k;
+        solve_batch({col(0), col(1), col(2), spec.g}, {col(3), col(4), col(5), col(6), col(7), col(8), col(9), st}, Model::analytic, 1,
+                    spec.options);
+        for (std::size_t j = 0; j < len; ++j) {
+            Characteristics& c = buf[lo + j].result;
+            if (st[j] != LaneStatus::ok) {
+                c = solve(buf[lo + j].launch, spec.model, spec.options);  // throws the lane's invalid_input
+                continue;
             }
-            if (spec.model != Model::analytic) {
-                for (std::size_t j = lo; j < hi; ++j) buf[j].result = solve(buf[j].launch, spec.model, spec.options);
-                return;
-            }
-            // the analytic model through the batch path (SIMD lanes), structure of arrays
-            const std::size_t len = hi - lo;
-            std::vector<double>& a = scratch[t];  // allocated once: no page faults per block
-            std::vector<LaneStatus>& st = scratch_status[t];
-            a.resize(10 * len);
-            st.resize(len);
-            auto col = [&](int c) { return std::span<double>(a.data() + c * len, len); };
-            for (std::size_t j = 0; j < len; ++j)
-                col(0)[j] = buf[lo + j].launch.v0, col(1)[j] = buf[lo + j].launch.angle_deg, col(2)[j] = buf[lo + j].launch.k;
-            solve_batch({col(0), col(1), col(2), spec.g}, {col(3), col(4), col(5), col(6), col(7), col(8), col(9), st}, Model::analytic, 1,
-                        spec.options);
-            for (std::size_t j = 0; j < len; ++j) {
-                Characteristics& c = buf[lo + j].result;
-                if (st[j] != LaneStatus::ok) {
-                    c = solve(buf[lo + j].launch, spec.model, spec.options);  // throws the lane's invalid_input
-                    continue;
+            c.model = Model::analytic;
+            c.range = col(3)[j], c.apex_x = col(4)[j], c.max_height = col(5)[j], c.flight_time = col(6)[j];
+            c.ascent_time = col(7)[j], c.impact_angle = col(8)[j];
+            if (std::isinf(col(9)[j])) c.asymptote_x.reset();
+            else c.asymptote_x = col(9)[j];
+        }
+    };
+
+    // A pool started once: the threads meet at `start` before each block and at `done`
+    // after it (a thread costs ~100 us to start here; a block of analytic lanes takes
+    // about 2 ms). An exception in a worker (none is expected after the corner check) is
+    // carried to this thread and rethrown after the block, never left to terminate.
+    std::vector<std::exception_ptr> errors(threads);
+    std::barrier start(threads), done(threads);
+    bool finished = false;
+    unsigned used = 1;  // threads taking part: this one and the pool
+    auto part = [&](unsigned t) {
+        const std::size_t per = (m + used - 1) / used, lo = std::min(m, t * per), hi = std::min(m, (t + 1) * per);
+        if (lo >= hi) return;
+        try {
+            work(t, lo, hi);
+        } catch (...) {
+            errors[t] = std::current_exception();
+        }
+    };
+    std::vector<std::jthread> pool;
+    try {
+        for (unsigned t = 1; t < threads; ++t, ++used)
+            pool.emplace_back([&, t] {
+                for (;;) {
+                    start.arrive_and_wait();
+                    if (finished) return;
+                    part(t);
+                    done.arrive_and_wait();
                 }
-                c.model = Model::analytic;
-                c.range = col(3)[j], c.apex_x = col(4)[j], c.max_height = col(5)[j], c.flight_time = col(6)[j];
-                c.ascent_time = col(7)[j], c.impact_angle = col(8)[j];
-                if (std::isinf(col(9)[j])) c.asymptote_x.reset();
-                else c.asymptote_x = col(9)[j];
-            }
-        };
-        // an exception in a worker (none is expected after the corner check) is carried to
-        // this thread and rethrown after the join, never left to terminate the program
-        std::vector<std::exception_ptr> errors(threads);
-        auto guarded = [&](unsigned t, std::size_t lo, std::size_t hi) {
-            try {
-                work(t, lo, hi);
-            } catch (...) {
-                errors[t] = std::current_exception();
-            }
-        };
-        std::vector<std::jthread> pool;
-        const std::size_t per = (m + threads - 1) / threads;
-        for (unsigned t = 1; t < threads && t * per < m; ++t) pool.emplace_back(guarded, t, t * per, std::min(m, (t + 1) * per));
-        guarded(0, 0, std::min(m, per));
-        pool.clear();  // join
+            });
+    } catch (...) {  // fewer threads than asked for: the others leave both barriers
+    }
+    for (unsigned t = used; t < threads; ++t) start.arrive_and_drop(), done.arrive_and_drop();
+    struct Release {  // on every way out (the sink's stop, an exception): release the pool
+        bool& finished;
+        std::barrier<>& start;
+        ~Release() {
+            finished = true;
+            start.arrive_and_wait();
+        }
+    } release{finished, start};
+    for (first = 0; first < n; first += block) {
+        m = std::min(block, n - first);
+        start.arrive_and_wait();
+        part(0);
+        done.arrive_and_wait();
         for (const auto& e : errors)
             if (e) std::rethrow_exception(e);
         if (!sink(std::span<const SweepPoint>(buf.data(), m))) return;

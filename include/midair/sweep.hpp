@@ -36,7 +36,7 @@ struct SweepPoint {
 };
 
 /// Points per block handed to the sink (the last block may be shorter).
-inline constexpr std::size_t sweep_block = 65536;
+inline constexpr std::size_t sweep_block = 16384;
 
 /// Evaluates every grid point in the order v0 (outermost), angle, k (innermost), on
 /// `threads` threads (0: all hardware threads), in blocks; sink receives each block in
