@@ -50,14 +50,14 @@ double f_divdiff(double u, double v) {
     return first + sigma * detail::asinh_ratio((v - u) * sigma);
 }
 
-// Quadrature: a fixed 20-point Gauss-Legendre rule (Boost's precomputed nodes) on pieces
+// Quadrature: a fixed 16-point Gauss-Legendre rule (Boost's nodes) on pieces
 // graded geometrically away from the nearest singularity s of the integrand (a complex
 // zero of Den just off the real axis, or the logarithmic point at -90 deg): each piece is
 // no longer than its distance to s. An n-point rule converges like rho^(-2n), rho the
 // Bernstein ellipse parameter; distance >= length gives rho >= 2 + sqrt(5) = 4.24 and
-// rho^(-40) < 1e-25, far below rounding. The integrands of one interval are evaluated in
+// rho^(-32) < 1e-20, far below rounding. The integrands of one interval are evaluated in
 // one pass, sharing V(theta). (tests/test_exact_reference.cpp measures the result.)
-using GL = boost::math::quadrature::gauss<double, 20>;
+using GL = boost::math::quadrature::gauss<double, detail::gl_nodes>;
 
 struct V3 {
     double x = 0, y = 0, t = 0;
@@ -81,32 +81,33 @@ detail::ExactPieceFn simd_piece() {
 #endif
 }
 
-/// Boost's 20 nodes and weights with both signs listed, for the SIMD kernels
-struct Nodes20 {
-    double x[20], w[20];
+/// Boost's nodes and weights with both signs listed, for the SIMD kernels
+struct Nodes {
+    double x[detail::gl_nodes], w[detail::gl_nodes];
 };
-const Nodes20& nodes20() {
-    static const Nodes20 n = [] {
-        Nodes20 r{};
-        for (std::size_t i = 0; i < 10; ++i) {
-            r.x[i] = GL::abscissa()[i], r.x[10 + i] = -GL::abscissa()[i];
-            r.w[i] = r.w[10 + i] = GL::weights()[i];
+const Nodes& nodes() {
+    static const Nodes n = [] {
+        Nodes r{};
+        constexpr std::size_t h = detail::gl_nodes / 2;
+        for (std::size_t i = 0; i < h; ++i) {
+            r.x[i] = GL::abscissa()[i], r.x[h + i] = -GL::abscissa()[i];
+            r.w[i] = r.w[h + i] = GL::weights()[i];
         }
         return r;
     }();
     return n;
 }
 
-/// The 20-point Gauss-Legendre rule on [a, b] with Boost's nodes (20 is even: the nodes
-/// come in pairs +-x, none at the centre). With `lanes` (the same integrand described for
-/// the SIMD kernels) and a SIMD instruction set in use, the 20 values are computed on
+/// The Gauss-Legendre rule on [a, b] with Boost's gl_nodes nodes (even: they come in pairs
+/// +-x, none at the centre). With `lanes` (the same integrand described for
+/// the SIMD kernels) and a SIMD instruction set in use, the values are computed on
 /// vector lanes instead (exact_simd.hpp): the same integrand to an ulp or two.
 template <class F>
 V3 gauss_legendre(F f, double a, double b, const detail::ExactPiece* lanes = nullptr) {
     if (lanes) {
         if (auto fn = simd_piece()) {
             double o[3];
-            fn(*lanes, a, b, nodes20().x, nodes20().w, o);
+            fn(*lanes, a, b, nodes().x, nodes().w, o);
             return {o[0], o[1], o[2]};
         }
     }
@@ -163,7 +164,7 @@ struct Flight {
 /// The rest of the asymptote, (1/g) int_0^psid V^2 dpsi (psi = 90 deg + theta, from the
 /// vertical up to the impact). At psi = 0 the integrand has a psi^2 log(psi) term (from
 /// cos^2(phi) atanh(sin phi)); with psi = u^2 it becomes u^5 log(u), smooth enough for the
-/// 20-point rule (error ~ n^-12). Den's complex zeros near the vertical, psi ~ +-i a with
+/// 16-point rule (error ~ n^-12). Den's complex zeros near the vertical, psi ~ +-i a with
 /// a ~ c0 sqrt(p/P1) (the layer of near-vertical descents), sit at u = sqrt(a) e^(+-i pi/4):
 /// the lower half's pieces are graded from u = -sqrt(a)/2, so each is no longer than its
 /// distance to them. The upper half's are graded toward the real zero of Den beyond the

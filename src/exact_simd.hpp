@@ -1,4 +1,4 @@
-// Internal: one 20-point Gauss-Legendre piece of the exact model's quadratures (3) with the
+// Internal: one Gauss-Legendre piece (gl_nodes points) of the exact model's quadratures (3) with the
 // integrand evaluated on SIMD lanes (xsimd), one instantiation per instruction set
 // (batch_isa.inc), dispatched by exact.cpp. The integrands are those of exact.cpp
 // transcribed to lanes (same notation: the Flight fields, Den of the ascending and
@@ -86,18 +86,18 @@ struct ExactLanes {
     }
 };
 
-/// One 20-point piece on [a, b]: out = (b - a)/2 sum_j w_j f(c + h x_j) for the 20 nodes x_j
-/// (x20, w20: the nodes in [-1, 1] and their weights, both signs listed).
+/// One piece on [a, b]: out = (b - a)/2 sum_j w_j f(c + h x_j) over the gl_nodes nodes x_j
+/// (xn, wn: the nodes in [-1, 1] and their weights, both signs listed).
 template <class Arch>
-void exact_piece(const ExactPiece& P, double a, double b, const double* x20, const double* w20, double* out) {
+void exact_piece(const ExactPiece& P, double a, double b, const double* xn, const double* wn, double* out) {
     using B = xsimd::batch<double, Arch>;
     constexpr std::size_t W = B::size;
-    constexpr std::size_t n = (20 + W - 1) / W * W;
+    constexpr std::size_t N = gl_nodes, n = (N + W - 1) / W * W;
     alignas(64) double xs[n], ws[n];
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);
     for (std::size_t j = 0; j < n; ++j) {
-        xs[j] = j < 20 ? c + h * x20[j] : c;  // padding: a valid node of weight 0
-        ws[j] = j < 20 ? w20[j] : 0.0;
+        xs[j] = j < N ? c + h * xn[j] : c;  // padding (none for 16 nodes): a valid node of weight 0
+        ws[j] = j < N ? wn[j] : 0.0;
     }
     B sx(0.0), sy(0.0), st(0.0);
     for (std::size_t j = 0; j < n; j += W) {
