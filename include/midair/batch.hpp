@@ -43,7 +43,7 @@ enum class SimdIsa : unsigned char { scalar = 0, sse2 = 1, avx2 = 2, avx512 = 3 
 /// among those built, unless lowered by set_batch_isa().
 SimdIsa batch_isa() noexcept;
 /// The same instruction set evaluates the exact model's quadrature integrands on vector
-/// lanes (20 Gauss-Legendre nodes a piece; midair/exact.hpp), scalar calls included.
+/// lanes (16 Gauss-Legendre nodes a piece; midair/exact.hpp), scalar calls included.
 /// Lowers (or restores) the instruction set of the batch path, for tests and benchmarks:
 /// uses `isa` if this CPU runs it and it was built, else the best one below it; returns the
 /// one now in use. Process-wide.

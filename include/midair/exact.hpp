@@ -3,7 +3,7 @@
 // Method: the angle theta of the velocity is the independent variable. The speed V(theta)
 // is explicit, formula (2), and x, y, t are the quadratures (3):
 //   x = (1/g) int V^2 dtheta,  y = (1/g) int V^2 tan(theta) dtheta,  t = (1/g) int V/cos(theta) dtheta
-// from theta to theta0. They are evaluated by a fixed 20-point Gauss-Legendre rule (Boost's
+// from theta to theta0. They are evaluated by a fixed 16-point Gauss-Legendre rule (Boost's
 // nodes) on pieces graded geometrically away from the integrands' singular points (the
 // real zero of the denominator of (2) beyond theta0, which makes a boundary layer for
 // large p = k V0^2, and -90 deg, which does for near-vertical throws), each piece no
@@ -14,7 +14,7 @@
 // bracket search, and the final x and t) integrates only between successive iterates. The
 // asymptote is x(-90 deg): the rest of the descent in psi = u^2 (psi from the vertical),
 // which smooths the integrand's psi^2 log(psi) at the vertical, by the same graded rule.
-// The 20 values of a piece are computed on SIMD lanes (xsimd, the instruction set of
+// The 16 values of a piece are computed on SIMD lanes (xsimd, the instruction set of
 // midair/batch.hpp's batch_isa()), the scalar integrands where none is built or chosen.
 // No allocation in the hot path.
 // The vertical throw (theta0 = 90) and k = 0 have closed forms, used there (with a launch
