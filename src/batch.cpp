@@ -37,6 +37,7 @@ std::atomic<SimdIsa>& current_isa() {
     return isa;
 }
 
+#if defined(MIDAIR_HAVE_SIMD)
 /// tan 89 deg's side of the asymptote (analytic.cpp, Tan89): cos 89 deg, gfun(tan 89 deg)
 struct Tan89 {
     double cos89, g89, cos1, sin1;
@@ -50,6 +51,7 @@ const Tan89& tan89() {
     }();
     return t;
 }
+#endif
 
 /// SIMD lanes of the analytic model from lane 0 on; returns how many were done (a multiple
 /// of the width; the rest is for the scalar path)
