@@ -121,10 +121,12 @@ TEST(Batch, OtherModelsEqualScalarLaneByLane) {
 // 0 in Horner form; each output passes through 5-20 such functions, and where the formulas
 // amplify a rounding (H, theta_d at tiny angles under heavy drag) a few more eps appear.
 // Measured worst over 20 011 lanes (printed; identical on SSE2, AVX2, AVX-512): 4, 4, 8,
-// 4, 3, 7.5, 3 eps on L, x_a, H, T, t_a, theta_d, x_as. Budget: 64 eps on every output
-// (1.4e-14 relative), 8x the worst, far inside the model's contract of 1e-11.
+// 4, 3, 7.5, 3 eps on L, x_a, H, T, t_a, theta_d, x_as. Budget per output: 4x the worst
+// measured, rounded up (16, 16, 32, 16, 16, 32, 16 eps): a regression of one identity
+// shows at once, while a different libm for the scalar side (1-2 ulps a call) fits. All
+// far inside the model's contract of 1e-11; midair::sweep's tests allow the uniform 64 eps.
 TEST(Batch, AnalyticLanesWithinUlpBudgetOfScalar) {
-    const double budget = 64;
+    const double budget[7] = {16, 16, 32, 16, 16, 32, 16};
     for (SimdIsa isa : isas()) {
         ASSERT_EQ(set_batch_isa(isa), isa);
         for (std::size_t n : {1u, 7u, 13u, 20011u}) {  // tails of every width; thread splits
@@ -139,7 +141,7 @@ TEST(Batch, AnalyticLanesWithinUlpBudgetOfScalar) {
                     for (int j = 0; j < 7; ++j) {
                         double d = eps_diff(s.o[j][i], c[j].value_or(inf), l.v0 * l.v0 / l.g);
                         worst[j] = std::max(worst[j], d);
-                        EXPECT_LE(d, isa == SimdIsa::scalar ? 0 : budget)
+                        EXPECT_LE(d, isa == SimdIsa::scalar ? 0 : budget[j])
                             << to_string(isa) << " " << test::names[j] << " v0=" << l.v0 << " angle=" << l.angle_deg << " k=" << l.k
                             << " batch " << s.o[j][i] << " scalar " << c[j].value_or(inf);
                     }

@@ -406,7 +406,7 @@ TEST(Cli, SweepContourNomogram) {
     while (std::getline(ss, line)) ++rows;
     EXPECT_EQ(rows, 250000);
     // a row read back agrees with solve at the same point: the analytic sweep runs on the
-    // batch path's SIMD lanes, within 64 eps of the scalar model (tests/test_batch.cpp)
+    // batch path's SIMD lanes, within 16 eps of the scalar model on L (tests/test_batch.cpp)
     RunResult one = run("solve --v0 50 --angle 1 --k 1e-4 --format json");
     auto j = nlohmann::json::parse(one.out);
     std::string first = s.out.substr(s.out.find('\n') + 1, s.out.find('\n', s.out.find('\n') + 1) - s.out.find('\n') - 1);
@@ -414,7 +414,7 @@ TEST(Cli, SweepContourNomogram) {
     std::stringstream rs(first);
     for (std::string cell; std::getline(rs, cell, ',');) row.push_back(std::stod(cell));
     ASSERT_EQ(row.size(), 10u) << first;
-    EXPECT_NEAR(row[3] / j["range"].get<double>(), 1, 64 * 2.220446049250313e-16) << first << " vs " << j["range"].dump();
+    EXPECT_NEAR(row[3] / j["range"].get<double>(), 1, 16 * 2.220446049250313e-16) << first << " vs " << j["range"].dump();
     expect_usage_error("sweep --v0 50 --angle 1:89 --k 0.001", "--angle", "start:stop:count");
     expect_usage_error("sweep --v0 50 --angle 1:95:10 --k 0.001", "--angle", "95");
     expect_usage_error("sweep --v0 50 --angle 10 --k 0:1:5:log", "--k", "log");

@@ -152,8 +152,8 @@ TEST(Sweep, EqualsSolvePointByPoint) {
     EXPECT_EQ(got[0].launch.k, 1e-4);
     EXPECT_EQ(got[4].launch.k, 1e-2);  // log axis ends exactly at stop
     EXPECT_EQ(got[5].launch.angle_deg, 1 + 88.0 / 6);
-    // the analytic sweep runs on the batch path's SIMD lanes: within its budget of 64 eps
-    // of the scalar model (tests/test_batch.cpp)
+    // the analytic sweep runs on the batch path's SIMD lanes: within 64 eps of the scalar
+    // model (the per-output budgets of tests/test_batch.cpp are 16-32 eps)
     const double tol = 64 * std::numeric_limits<double>::epsilon();
     for (const auto& p : got) {
         auto c = solve_analytic(p.launch);
