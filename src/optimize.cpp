@@ -24,9 +24,22 @@ void check_range(double range) {
     if (!(range > 0 && std::isfinite(range))) throw invalid_input("range", format_value(range), "a finite number > 0 (m)");
 }
 
+/// The range, or nullopt where the flight never comes down to a landing level above the
+/// launch (height < 0 and the apex below it: the models throw invalid_input("height")).
+std::optional<double> landing_range(const Launch& l, Model m, const SolveOptions& o) {
+    try {
+        return solve(l, m, o).range;
+    } catch (const invalid_input& e) {
+        if (e.parameter() == "height" && l.height < 0) return std::nullopt;
+        throw;
+    }
+}
+
+/// The range at an angle; 0 where the flight never reaches the landing level (so that L
+/// stays unimodal in the angle for the searches below).
 double range_at(Launch l, double angle, Model m, const SolveOptions& o) {
     l.angle_deg = angle;
-    return solve(l, m, o).range;
+    return landing_range(l, m, o).value_or(0.0);
 }
 
 /// TOMS 748 on a bracket [a, b] with f(a), f(b) of opposite signs, to a few ulps.
@@ -153,13 +166,29 @@ AnglesForRange angles_for_range(double range, const Launch& launch, Model m, con
         out.low = out.high = out.max.angle;
         return out;
     }
-    // low: L increases on (0, theta_opt]; L(0+) -> 0
-    const double a_min = 1e-9;
+    // low: L increases on (0, theta_opt]; L(0+) -> 0. With the landing level above the
+    // launch, angles below a grazing one never land there: the search starts at the lowest
+    // angle that does (bisection on that boundary), and if even that throw lands beyond the
+    // range, only the high angle exists (then low = high).
+    double a_min = 1e-9;
+    if (launch.height < 0) {
+        Launch l = launch;
+        l.angle_deg = a_min;
+        if (!landing_range(l, m, o)) {
+            double bad = a_min, good = out.max.angle;
+            for (int i = 0; i < 200 && good - bad > 4 * std::numeric_limits<double>::epsilon() * good; ++i) {
+                l.angle_deg = 0.5 * (bad + good);
+                (landing_range(l, m, o) ? good : bad) = l.angle_deg;
+            }
+            a_min = good;
+        }
+    }
     double fl = f(a_min);
     out.low = fl >= 0 ? a_min : root(f, a_min, out.max.angle, fl, fmax);
     // high: L decreases on [theta_opt, 90]; L(90) = 0
     double fh = f(90.0);
     out.high = fh >= 0 ? 90.0 : root(f, out.max.angle, 90.0, fmax, fh);
+    if (launch.height < 0 && fl > 0) out.low = out.high;  // no low angle lands at this range
     return out;
 }
 
@@ -175,7 +204,7 @@ std::optional<double> speed_for_range(double range, const Launch& launch, Model 
     auto f = [&](double v) {
         Launch x = launch;
         x.v0 = v;
-        return solve(x, m, o).range - range;
+        return landing_range(x, m, o).value_or(0.0) - range;
     };
     double fhi = f(vmax);
     if (fhi < 0) return std::nullopt;
@@ -197,7 +226,7 @@ std::optional<double> drag_for_range(double range, const Launch& launch, Model m
     auto f = [&](double k) {
         Launch x = launch;
         x.k = k;
-        return solve(x, m, o).range - range;
+        return landing_range(x, m, o).value_or(0.0) - range;
     };
     double f0 = f(0);
     if (f0 < 0) return std::nullopt;

@@ -222,6 +222,24 @@ TEST(Optimal, FromAHeight) {
         t.angle_deg = ang;
         EXPECT_NEAR(solve_exact(t).range / 40, 1, 1e-10) << ang;
     }
+    // a landing level 3 m above the launch: low angles never get up there. At 30 m both
+    // angles land there; at 12 m the lowest angle that reaches the level already lands
+    // beyond, so only the high angle exists (low = high)
+    Launch up{30, 45, 0.002, 9.81, -3};
+    for (double target : {30.0, 12.0}) {
+        auto b = angles_for_range(target, up, Model::exact);
+        ASSERT_TRUE(b.reachable) << target;
+        for (double ang : {b.low, b.high}) {
+            Launch t = up;
+            t.angle_deg = ang;
+            EXPECT_NEAR(solve_exact(t).range / target, 1, 1e-10) << target << " " << ang;
+        }
+        if (target == 12.0) EXPECT_EQ(b.low, b.high);
+        else EXPECT_LT(b.low, b.high - 10);
+    }
+    auto v = speed_for_range(30, {1, 35, 0.002, 9.81, -3}, Model::exact);  // low speeds never reach the level
+    ASSERT_TRUE(v.has_value());
+    EXPECT_NEAR(solve_exact({*v, 35, 0.002, 9.81, -3}).range / 30, 1, 1e-10);
 }
 
 }  // namespace

@@ -40,7 +40,9 @@ struct AnglesForRange {
     Optimum max;               ///< the optimum (always computed)
 };
 
-/// Both launch angles that give the range (m) at launch.v0, launch.k.
+/// Both launch angles that give the range (m) at launch.v0, launch.k. With the landing level
+/// above the launch (height < 0), angles too low to reach it do not land; when even the
+/// lowest angle that does lands beyond the range, only one angle exists and low = high.
 /// Throws invalid_input("range", ...) unless 0 < range is finite.
 AnglesForRange angles_for_range(double range, const Launch& launch, Model model, const SolveOptions& options = {});
 
