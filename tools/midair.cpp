@@ -733,11 +733,13 @@ std::string run_angles(const ParsedLaunch& p, double range, const std::string& f
                                       units.len(range), units.L(), units.len(a.max.range), units.L(), a.max.angle),
                           format == "json" ? j.dump(2) + "\n" : ""};
     if (format == "json") return j.dump(2) + "\n";
-    return fmt::format("model: {}\ninput: v0 = {:.6g} {}, k = {:.6g} s^2/m^2, g = {} m/s^2, range L = {:.10g} {}\n\n"
-                       "  low angle       {:>14.9f} deg\n  high angle      {:>14.9f} deg\n"
+    return fmt::format("model: {}\ninput: v0 = {:.6g} {}, k = {:.6g} s^2/m^2, g = {} m/s^2{}, range L = {:.10g} {}\n\n"
+                       "  low angle       {:>14.9f} deg\n  high angle      {:>14.9f} deg{}\n"
                        "  maximum range   {:>14.9f} {} at {:.9f} deg\n",
-                       model_description(p.model), units.spd(p.launch.v0), units.S(), p.launch.k, p.launch.g, units.len(range), units.L(),
-                       a.low, a.high, units.len(a.max.range), units.L(), a.max.angle);
+                       model_description(p.model), units.spd(p.launch.v0), units.S(), p.launch.k, p.launch.g,
+                       p.launch.height != 0 ? fmt::format(", launch {:.6g} {} above the landing level", units.len(p.launch.height), units.L()) : "",
+                       units.len(range), units.L(), a.low, a.high, a.low == a.high && a.low != a.max.angle ? "   (the only angle that lands there)" : "",
+                       units.len(a.max.range), units.L(), a.max.angle);
 }
 
 std::string run_inverse(ParsedLaunch p, const LaunchArgs& la, double range, const std::string& format) {
