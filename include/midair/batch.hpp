@@ -7,7 +7,8 @@
 // scalar code transcribed to lanes; with xsimd's transcendental functions instead of
 // glibc's, a lane differs from the scalar path by at most a few ulps (the budget per output
 // is stated and tested in tests/test_batch.cpp); a count of lanes that is not a multiple of
-// the width ends on the scalar path. The other models evaluate each lane by their scalar
+// the width ends on the scalar path. A series runs until every lane of its vector has
+// converged, so a lane's last bit may depend on its neighbours (always within the budget). The other models evaluate each lane by their scalar
 // code (0 ulp from it).
 #pragma once
 
