@@ -329,6 +329,8 @@ TEST(Cli, Fit) {
     expect_usage_error("fit --data " + write("num.csv", "x,y\n1,2\n2,oops\n"), "--data", "oops");
     expect_usage_error("fit --data " + write("neg.csv", "x,y\n-1,2\n2,3\n3,3\n4,2\n"), "x = -1", ">= 0");
     expect_usage_error("fit --data " + dir + "/good.csv --format xml", "--format", "xml");
+    expect_usage_error("fit --data " + dir + "/good.csv --g -1", "--g", "(0, 1e4]");
+    expect_usage_error("fit --data " + dir + "/good.csv --g abc", "--g", "abc");
     RunResult line = run("fit --data " + write("line.csv", "x,y\n1,1\n2,2\n3,3\n4,4\n5,5\n") + " --format json");
     EXPECT_EQ(line.status, 1);
     EXPECT_EQ(nlohmann::json::parse(line.out)["converged"], false);
