@@ -128,9 +128,7 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     const double s0 = t0.s, c0 = t0.c;
     const double p = launch.k * V0 * V0;
 
-    // atanh(s0) = log((1 + s0)/c0) = log1p(s0 (1 + s0/(1 + c0)) / c0): a sum of positive
-    // terms (1 - c0 = s0^2/(1 + c0)), one call, accurate from 0 to 90 deg
-    const double A = c0 == 0 ? 0 : c0 * c0 * std::log1p(s0 * (1 + s0 / (1 + c0)) / c0);
+    const double A = c0 == 0 ? 0 : c0 * c0 * detail::atanh_sc(s0, c0);  // c0^2 atanh(s0), angles.hpp
     const double Ah = A / s0;  // atanh and log1p are accurate to an ulp or two, so is A/s0
     const double W = alpha2_s0sq(s0, c0, A);
     const double alpha2 = W / (s0 * s0);

@@ -24,4 +24,9 @@ inline SinCos sincos_deg(double deg) {
     return {std::cos(r), std::sin(r)};
 }
 
+/// atanh(s) for 0 <= s < 1 given c = sqrt(1 - s^2) accurately (from sincos_deg):
+/// atanh(s) = log((1 + s)/c) = log1p(s (1 + s/(1 + c)) / c), a sum of positive terms
+/// (1 - c = s^2/(1 + c)) in one call, accurate from 0 to 90 degrees.
+inline double atanh_sc(double s, double c) { return std::log1p(s * (1 + s / (1 + c)) / c); }
+
 }  // namespace midair::detail

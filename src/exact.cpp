@@ -35,12 +35,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double rad2deg = 180 / pi;
 
-/// atanh(s) for 0 <= s < 1, accurate as s -> 1 (given c = sqrt(1 - s^2) accurately).
-double atanh_sc(double s, double c) { return s < 0.5 ? std::atanh(s) : std::log1p(s) - std::log(c); }
-
-/// atanh(s) = log((1 + s)/c) = log1p(s (1 + s/(1 + c)) / c) for 0 <= s < 1, c = sqrt(1 - s^2):
-/// a sum of positive terms in one call (1 - c = s^2/(1 + c)), for the integrands' hot path.
-double atanh_sc1(double s, double c) { return std::log1p(s * (1 + s / (1 + c)) / c); }
+using detail::atanh_sc;
 
 /// f[u, v] = (f(v) - f(u)) / (v - u) for 0 <= u <= v, f(u) = u sqrt(1 + u^2) + asinh(u).
 double f_divdiff(double u, double v) {
@@ -157,7 +152,7 @@ struct Flight {
     }
     // Den on the descending branch from sin(phi), cos(phi), phi = -theta
     double den_down_sc(double sphi, double cphi) const {
-        return cphi * cphi * P1 + p * c0 * c0 * (sphi + cphi * cphi * atanh_sc1(sphi, cphi));
+        return cphi * cphi * P1 + p * c0 * c0 * (sphi + cphi * cphi * atanh_sc(sphi, cphi));
     }
 };
 

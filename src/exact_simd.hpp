@@ -71,7 +71,7 @@ struct ExactLanes {
                 const auto sc = xsimd::sincos(psi);
                 const bool by_psi = P.which != ExactPiece::down_phi;
                 const B sp = by_psi ? sc.second : sc.first, cp = by_psi ? sc.first : sc.second;
-                // atanh(sp) = log1p(sp (1 + sp/(1 + cp)) / cp) (exact.cpp atanh_sc1)
+                // atanh(sp) = log1p(sp (1 + sp/(1 + cp)) / cp) (angles.hpp atanh_sc)
                 const B at = xsimd::log1p(sp * (1 + sp / (1 + cp)) / cp);
                 const B den = cp * cp * P.P1 + P.p * P.c0 * P.c0 * (sp + cp * cp * at);
                 const B V2 = P.W2 / den;
