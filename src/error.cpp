@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 
 namespace midair {
@@ -11,6 +12,22 @@ invalid_input::invalid_input(std::string parameter, std::string value, std::stri
       parameter_(std::move(parameter)),
       value_(std::move(value)),
       valid_range_(std::move(valid_range)) {}
+
+invalid_input::invalid_input(std::string parameter, std::string value, std::string valid_range, std::string message)
+    : std::invalid_argument(std::move(message)),
+      parameter_(std::move(parameter)),
+      value_(std::move(value)),
+      valid_range_(std::move(valid_range)),
+      complete_(true) {}
+
+std::string input_message(std::string_view name, std::string_view value, std::string_view valid_range) {
+    // a plain number (as from_chars reads it) is shown bare, anything else quoted
+    double v = 0;
+    auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+    const bool plain = !value.empty() && ec == std::errc() && ptr == value.data() + value.size();
+    return plain || value == "nan" || value == "inf" || value == "-inf" ? fmt::format("{} = {}: must be {}", name, value, valid_range)
+                                                                          : fmt::format("{} = '{}': must be {}", name, value, valid_range);
+}
 
 std::string format_value(double v) {
     if (std::isnan(v)) return "nan";

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "angles.hpp"
 #include "midair/error.hpp"
@@ -37,6 +38,20 @@ Characteristics solve_parabolic(const Launch& launch) {
     r.max_height = rise + launch.height;
     r.impact_angle = -std::atan2(vd, vx) * (180 / std::numbers::pi);
     return r;
+}
+
+std::vector<State> sample_parabolic(const Launch& launch, int n) {
+    if (n < 2) throw invalid_input("points", std::to_string(n), "an integer >= 2");
+    const auto c = solve_parabolic(launch);
+    const double rad = std::numbers::pi / 180;
+    const double vx = launch.v0 * std::cos(launch.angle_deg * rad), vy = launch.v0 * std::sin(launch.angle_deg * rad);
+    std::vector<State> st;
+    st.reserve(n);
+    for (int i = 0; i < n; ++i) {
+        const double t = c.flight_time * i / (n - 1);
+        st.push_back({t, vx * t, launch.height + vy * t - launch.g * t * t / 2, vx, vy - launch.g * t});
+    }
+    return st;
 }
 
 }  // namespace midair

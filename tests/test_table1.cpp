@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "../tools/paper_table1.hpp"
+#include "midair/paper.hpp"
 #include "midair/midair.hpp"
 #include "reference.hpp"
 

@@ -1,20 +1,17 @@
-// The paper's Figures 2-8 and the `plot` command's figures, as data for tools/plot.hpp.
+// The paper's Figures 2-8 and the `plot` command's figures: the library's figure data
+// (midair/paper.hpp) dressed in gnuplot styles for tools/plot.hpp. Only presentation here.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "midair/midair.hpp"
+#include "midair/paper.hpp"
 #include "plot.hpp"
 
 namespace midair::figures {
 
-/// Points of one model's trajectory y(x) or height y(t) (n points).
-plot::Series trajectory(const Launch& l, Model m, const SolveOptions& o, bool height_time, const std::string& title, int n = 201);
-
-/// L(theta0) of one model for theta0 in [0.5, 90] deg every 0.5 deg, times scale.
-plot::Series range_angle(const Launch& l, Model m, const SolveOptions& o, double scale, const std::string& title);
+/// A curve of the library with the gnuplot style of its role.
+plot::Series styled(const paper::Curve& c);
 
 /// The seven figures of `midair paper --figures`: fig2 ... fig8.
 std::vector<plot::Figure> paper_figures();

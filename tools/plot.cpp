@@ -3,11 +3,19 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace midair::plot {
 
@@ -53,16 +61,69 @@ std::string terminal_for(const std::string& file) {
 
 }  // namespace
 
+namespace {
+
+/// A file name that gnuplot's script can hold inside double quotes as data: no quote,
+/// backquote (gnuplot runs `...` as a shell command even inside strings), backslash,
+/// dollar sign or control character. Returns "" or the reason.
+std::string unsafe_name(const std::string& name) {
+    for (unsigned char c : name)
+        if (c == '"' || c == '\'' || c == '`' || c == '\\' || c == '$' || c < 0x20 || c == 0x7f)
+            return fmt::format("'{}' holds a character that gnuplot would read as syntax (quotes, `, \\, $ or a control character); "
+                               "must be a plain file name", name);
+    return "";
+}
+
+/// Runs gnuplot on `script` inside `dir` by posix_spawn with an argument vector (no
+/// shell); returns its exit status and what it printed.
+int run_gnuplot(const std::string& gp, const std::string& dir, const std::string& script, std::string& output) {
+    int fds[2];
+    if (pipe(fds) != 0) return -1;
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
+    posix_spawn_file_actions_adddup2(&fa, fds[1], 1);
+    posix_spawn_file_actions_adddup2(&fa, fds[1], 2);
+    posix_spawn_file_actions_addclose(&fa, fds[0]);
+    posix_spawn_file_actions_addclose(&fa, fds[1]);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    const std::string arg = "./" + script;  // "./": a name that starts with '-' is no option
+    std::vector<char*> argv{const_cast<char*>(gp.c_str()), const_cast<char*>(arg.c_str()), nullptr};
+    pid_t pid = 0;
+    const int rc = posix_spawn(&pid, gp.c_str(), &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    close(fds[1]);
+    if (rc != 0) {
+        close(fds[0]);
+        output = std::strerror(rc);
+        return -1;
+    }
+    char buf[512];
+    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) output.append(buf, std::size_t(n));
+    close(fds[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
 std::string render(const Figure& fig, const std::string& dir, const std::vector<std::string>& outputs) {
     std::string gp = find_gnuplot();
     if (gp.empty()) return missing_gnuplot_message();
+    for (const auto& name : outputs)
+        if (auto why = unsafe_name(name); !why.empty()) return why;
+    if (auto why = unsafe_name(fig.name); !why.empty()) return why;
     std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir, ec)) return fmt::format("'{}' is not a folder (it is not created: make it first)", dir);
     const std::string dat = fig.name + ".dat";
+    auto cannot_write = [](const std::filesystem::path& p) { return fmt::format("cannot write {}: {}", p.string(), std::strerror(errno)); };
     // data: one block per series, separated by two blank lines (gnuplot's "index")
     {
-        std::ofstream d(std::filesystem::path(dir) / dat);
-        if (!d) return "cannot write " + (std::filesystem::path(dir) / dat).string();
+        const auto path = std::filesystem::path(dir) / dat;
+        std::ofstream d(path);
+        if (!d) return cannot_write(path);
         int index = 0;
         for (const auto& panel : fig.panels)
             for (const auto& s : panel.series) {
@@ -119,17 +180,14 @@ std::string render(const Figure& fig, const std::string& dir, const std::vector<
         script += "unset output\n";
     }
     {
-        std::ofstream s(std::filesystem::path(dir) / (fig.name + ".gp"));
-        if (!s) return "cannot write the gnuplot script in " + dir;
+        const auto path = std::filesystem::path(dir) / (fig.name + ".gp");
+        std::ofstream s(path);
+        if (!s) return cannot_write(path);
         s << script;
+        if (!s.flush()) return cannot_write(path);
     }
-    std::string cmd = fmt::format("cd {} && {} {}.gp 2>&1", quote(dir), quote(gp), quote(fig.name));
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return "cannot run gnuplot";
     std::string msg;
-    char buf[512];
-    while (fgets(buf, sizeof buf, pipe)) msg += buf;
-    int rc = pclose(pipe);
+    const int rc = run_gnuplot(gp, dir, fig.name + ".gp", msg);
     if (rc != 0) {
         for (auto& c : msg)
             if (c == '\n') c = ' ';

@@ -10,12 +10,16 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace midair {
 
 class invalid_input : public std::invalid_argument {
 public:
     invalid_input(std::string parameter, std::string value, std::string valid_range);
+    /// The same with a complete one-line message as what() (for errors that a front end's
+    /// spelling of the name is already part of, or that relate two inputs).
+    invalid_input(std::string parameter, std::string value, std::string valid_range, std::string message);
 
     /// The parameter's name as in the API ("v0", "angle", "k", "g", "step", ...).
     const std::string& parameter() const noexcept { return parameter_; }
@@ -23,10 +27,19 @@ public:
     const std::string& value() const noexcept { return value_; }
     /// The valid range, as text ("a finite number > 0 (m/s)").
     const std::string& valid_range() const noexcept { return valid_range_; }
+    /// True when what() is a complete message that already names the input the way a front
+    /// end spells it (the 4-argument constructor); false for the canonical
+    /// "<parameter> = <value>: must be <valid range>".
+    bool complete_message() const noexcept { return complete_; }
 
 private:
     std::string parameter_, value_, valid_range_;
+    bool complete_ = false;
 };
+
+/// "NAME = VALUE: must be RANGE", the one form of an error about one input. VALUE is shown
+/// as given, quoted when it is not a plain number ("--v0 = 'abc'").
+std::string input_message(std::string_view name, std::string_view value, std::string_view valid_range);
 
 /// Format a double the way error messages show it (shortest round-trip form; nan, inf).
 std::string format_value(double v);

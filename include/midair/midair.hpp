@@ -17,3 +17,8 @@
 #include "midair/optimize.hpp"
 #include "midair/sweep.hpp"
 #include "midair/batch.hpp"
+#include "midair/measured.hpp"
+#include "midair/paper.hpp"
+#include "midair/throw.hpp"
+#include "midair/units.hpp"
+#include "midair/warnings.hpp"

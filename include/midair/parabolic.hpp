@@ -7,11 +7,17 @@
 #pragma once
 
 #include "midair/characteristics.hpp"
+#include "midair/exact.hpp"  // State
 #include "midair/launch.hpp"
+
+#include <vector>
 
 namespace midair {
 
 /// Throws midair::invalid_input for an input outside the domain.
 Characteristics solve_parabolic(const Launch& launch);
+
+/// n >= 2 points equally spaced in time from launch to impact (closed form).
+std::vector<State> sample_parabolic(const Launch& launch, int n);
 
 }  // namespace midair

@@ -1,0 +1,99 @@
+// midair/throw.hpp -- a throw as a user states it, resolved to a Launch.
+//
+// Users do not give k: they give a terminal speed, a ball, or a mass, diameter and drag
+// coefficient with the air of the day; heights above the ground; values with units. The
+// rules that turn that into a midair::Launch live here, once, for every front end (the
+// CLI, the Python package, the web page):
+//
+//   drag     exactly one of k, vterm (k = 1/V_term^2), ball (the paper's three presets
+//            with their printed k, or a physical preset of midair/balls.hpp), or
+//            mass + diameter + cd (k = rho c_d (pi d^2/4) / (2 m g));
+//   air      for physical drag only: rho, or altitude (ISA), or temperature + pressure
+//            (+ humidity, %) as moist air (midair/air.hpp); default rho = 1.225 kg/m^3;
+//   heights  height (launch) and landing_height above the same ground: the Launch gets
+//            height - landing_height, and heights in results are above the landing level;
+//   units    every value may carry a suffix (midair/units.hpp); without one it is in the
+//            unit system's unit;
+//   model    analytic (default) | exact | rk4 | parabolic, and the rk4 step.
+//
+// Every value is text as the user typed it (nullopt: not given; an empty text is an
+// error). Errors are midair::invalid_input whose what() is one line naming the input as
+// the front end spells it and the value as typed, with the valid range.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "midair/air.hpp"
+#include "midair/error.hpp"
+#include "midair/launch.hpp"
+#include "midair/model.hpp"
+#include "midair/units.hpp"
+
+namespace midair {
+
+/// The inputs of one throw, as typed (nullopt: not given).
+struct ThrowInput {
+    using Text = std::optional<std::string>;
+    Text v0, angle;                                ///< speed, angle (degrees)
+    Text k, vterm, ball, mass, diameter, cd, rho;  ///< drag, one way
+    Text altitude, temperature, pressure, humidity;  ///< air of a physical ball, instead of rho
+    Text g;                                        ///< gravity (default 9.81 m/s^2)
+    Text height, landing_height;                   ///< above the same ground (default 0)
+    Text wind;                                     ///< horizontal, + tailwind (default 0)
+    Text model, step;                              ///< default analytic, 0.001 s
+    UnitSystem units = UnitSystem::si;
+    Spelling spelling = Spelling::cli;
+};
+
+/// What the caller requires. A speed or angle not given (where allowed) is a placeholder
+/// (1 m/s, 45 deg) that the caller replaces by what it solves for.
+struct ThrowRules {
+    bool need_v0 = true, need_angle = true, need_drag = true;
+};
+
+/// Where the drag constant came from.
+struct DragProvenance {
+    enum class Source { none, k, vterm, paper_ball, sports_ball, physical };
+    Source source = Source::none;
+    std::string parameter;             ///< canonical input that gave k: "k", "vterm", "ball", "mass"
+    std::string note;                  ///< for people: "baseball preset", "from V_term = 22 m/s", ...
+    std::optional<double> diameter;    ///< m, for a ball with a diameter (Reynolds number)
+    double rho = 0;                    ///< air density used, kg/m^3 (physical drag)
+    std::optional<Air> air;            ///< the air, when given by altitude or weather
+    double kinematic_viscosity = 0;    ///< of that air, m^2/s (physical drag)
+};
+
+/// A resolved throw: the Launch and everything needed to explain it.
+struct Throw {
+    Launch launch;
+    Model model = Model::analytic;
+    SolveOptions options;
+    DragProvenance drag;
+    /// Canonical name(s) of what gave Launch::height: "height", "landing_height", or
+    /// "height minus landing_height".
+    std::string height_parameter = "height";
+    bool v0_given = false, angle_given = false, drag_given = false;
+    ThrowInput input;  ///< as typed
+
+    UnitSystem units() const noexcept { return input.units; }
+    /// An error a model or solver found (parameter "k", "height", "step", ...) restated in
+    /// the user's terms: the input that gave that value, as spelled and as typed.
+    invalid_input explain(const invalid_input& e) const;
+};
+
+/// Resolves the inputs; throws invalid_input (one line naming the input) for anything
+/// outside the rules or the domain of midair/launch.hpp.
+Throw resolve(const ThrowInput& input, const ThrowRules& rules = {});
+
+/// The air of altitude or temperature/pressure/humidity, or nullopt when none is given
+/// (midair air). Throws invalid_input for conflicting or out-of-range values.
+std::optional<Air> resolve_air(const ThrowInput& input);
+
+/// One sentence for each model ("analytic: Chudinov's formulas (4)-(8)").
+std::string describe(Model m);
+/// The same, naming the method the exact model uses for this launch (Cartesian
+/// Dormand-Prince with wind or a launch at or below the horizon).
+std::string describe(Model m, const Launch& l);
+
+}  // namespace midair

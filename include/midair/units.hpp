@@ -1,0 +1,93 @@
+// midair/units.hpp -- numbers as users type them: unit suffixes, unit systems, and the
+// names by which each front end spells an input.
+//
+// Every front end (the CLI, the Python package, the web page) reads a value through
+// parse_quantity(): "55", "90mph", "90 mph", "2.9in", "86F", "50%", " 45 " (spaces around a
+// value are ignored). A value without a suffix is in the unit system's unit of its
+// dimension: SI (m/s, m, kg, deg C, Pa) or imperial (mph, ft, oz, deg F, inHg, lb/ft^3). Times are in
+// s and angles in degrees in both systems, and the paper's constants k (s^2/m^2) and g
+// (m/s^2) are always SI. Output: to_display() and unit_name() give a value in the system's
+// unit; format_significant() prints a number that keeps its columns at any magnitude.
+//
+// Errors are midair::invalid_input whose what() names the input the way the front end
+// spells it (Spelling): "--landing-height" on the command line, "landing_height" in
+// Python; parameter() is always the canonical name ("landing_height").
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace midair {
+
+/// What a value measures; decides the suffixes it accepts.
+enum class Dimension {
+    none,         ///< a plain number (c_d, a count)
+    speed,        ///< m/s km/h mph ft/s kn
+    length,       ///< m km cm mm ft in yd
+    mass,         ///< kg g oz lb
+    temperature,  ///< C F K (SI: deg C)
+    pressure,     ///< Pa hPa kPa inHg mmHg
+    percent,      ///< % (relative humidity; the bare number is in %)
+    angle,        ///< degrees, without a suffix
+    time,         ///< s
+    drag,         ///< s^2/m^2 (the paper's k)
+    acceleration, ///< m/s^2 (g)
+    density,      ///< kg/m^3 lb/ft^3
+};
+
+enum class UnitSystem { si, imperial };
+
+/// How a front end spells an input's canonical name ("landing_height"):
+/// cli "--landing-height", python "landing_height".
+enum class Spelling { cli, python };
+
+/// The input's name as the front end spells it.
+std::string spell(std::string_view canonical, Spelling spelling);
+
+/// One accepted unit suffix: SI value = factor * value + offset.
+struct Unit {
+    std::string_view name;
+    double factor, offset;
+};
+
+/// The suffixes a dimension accepts (empty for none).
+std::span<const Unit> units_of(Dimension d);
+
+/// "m/s, km/h, mph, ft/s, kn" (for messages).
+std::string unit_list(Dimension d);
+
+/// The unit a value without a suffix is in (nullptr: SI's own unit).
+const char* default_unit(Dimension d, UnitSystem s);
+
+/// Parses a number with an optional unit suffix and converts it to SI. Throws
+/// invalid_input(canonical, text, range) naming `canonical` as spelled: for an empty text,
+/// a text that is not a number, or an unknown unit (the message lists the accepted ones).
+/// The range (e.g. "a finite number in (0, 1e6] (m/s)") is only used in the message; the
+/// caller checks the value.
+double parse_quantity(std::string_view text, Dimension d, UnitSystem s, std::string_view canonical, std::string_view range,
+                      Spelling spelling = Spelling::cli);
+
+/// A plain number (no suffix but the dimension's own, e.g. "0.001" for k).
+double parse_number(std::string_view text, std::string_view canonical, std::string_view range, Spelling spelling = Spelling::cli);
+
+/// A whole number in [lo, hi] ("101", "1e3"); throws naming `canonical` otherwise.
+long long parse_count(std::string_view text, long long lo, long long hi, std::string_view canonical, Spelling spelling = Spelling::cli);
+
+/// SI value in the system's unit for output (lengths ft, speeds mph with imperial).
+double to_display(double si, Dimension d, UnitSystem s);
+/// Velocity components (trajectory vx, vy): ft/s with imperial.
+double velocity_to_display(double si, UnitSystem s);
+/// The unit of output: "m", "ft", "mph", "s", "deg", ...
+const char* unit_name(Dimension d, UnitSystem s);
+
+/// "si" or "imperial"; parse_unit_system throws invalid_input("units", ...).
+const char* to_string(UnitSystem s);
+UnitSystem parse_unit_system(std::string_view text, Spelling spelling = Spelling::cli);
+
+/// A number in at most `digits` significant digits that never grows wider than
+/// digits + 7 characters: fixed notation for 1e-4 <= |v| < 1e(digits), exponent form
+/// otherwise ("1.5e-320", not 320 digits); "nan", "inf".
+std::string format_significant(double v, int digits = 7);
+
+}  // namespace midair

@@ -1,0 +1,41 @@
+// midair/warnings.hpp -- validity warnings of a throw, as data: each front end renders them
+// its own way (the CLI on stderr or in a JSON "warnings" array, Python as warnings, the web
+// page beside the results).
+//
+//   reynolds_launch, reynolds_terminal   for a ball with a diameter: the Reynolds number
+//                                        Re = V d / nu at the launch or terminal speed is
+//                                        outside 1e3 < Re < 2e5, where the quadratic drag
+//                                        law holds (paper, section 1)
+//   formulas_off                         (with check) the paper's formulas differ from the
+//                                        exact solution by more than 1 % on a characteristic
+//   check_unavailable                    (with check) the formulas take no launch height
+//                                        or wind, so there is nothing to compare
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "midair/throw.hpp"
+
+namespace midair {
+
+struct Warning {
+    enum class Code { reynolds_launch, reynolds_terminal, formulas_off, check_unavailable };
+    Code code;
+    std::string quantity;  ///< "Re" or a characteristic's key ("range")
+    double value = 0;      ///< Re, or the formulas' error in %
+    double limit_low = 0, limit_high = 0;  ///< Re range (1e3, 2e5), or (-1, 1) %
+    std::string message;   ///< one sentence for people
+};
+
+/// "reynolds_launch", ...
+const char* to_string(Warning::Code c);
+
+/// Relative deviation of the formulas beyond which `check` warns (1 %).
+inline constexpr double formulas_check_limit = 0.01;
+
+/// The warnings of a resolved throw; with check, the analytic and exact models are solved
+/// and compared (only where the formulas apply: no launch height, no wind, k > 0).
+std::vector<Warning> validity_warnings(const Throw& t, bool check);
+
+}  // namespace midair

@@ -1,0 +1,56 @@
+#include "midair/warnings.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "midair/characteristics.hpp"
+
+namespace midair {
+
+const char* to_string(Warning::Code c) {
+    switch (c) {
+        case Warning::Code::reynolds_launch: return "reynolds_launch";
+        case Warning::Code::reynolds_terminal: return "reynolds_terminal";
+        case Warning::Code::formulas_off: return "formulas_off";
+        case Warning::Code::check_unavailable: return "check_unavailable";
+    }
+    return "";
+}
+
+std::vector<Warning> validity_warnings(const Throw& t, bool check) {
+    std::vector<Warning> w;
+    const Launch& l = t.launch;
+    constexpr double re_low = 1e3, re_high = 2e5;  // paper, section 1
+    if (t.drag.diameter && t.drag.kinematic_viscosity > 0) {
+        auto re_check = [&](double v, Warning::Code code, const char* what) {
+            const double re = v * *t.drag.diameter / t.drag.kinematic_viscosity;
+            if (!(re > re_low && re < re_high))
+                w.push_back({code, "Re", re, re_low, re_high,
+                             fmt::format("Re = {:.3g} at the {} ({:.4g} m/s) is outside 1e3 < Re < 2e5, where the quadratic drag law holds (paper, section 1)",
+                                         re, what, v)});
+        };
+        re_check(l.v0, Warning::Code::reynolds_launch, "launch speed");
+        if (l.k > 0) re_check(1 / std::sqrt(l.k), Warning::Code::reynolds_terminal, "terminal speed");
+    }
+    if (check && l.k > 0) {
+        if (l.height != 0 || l.wind != 0) {
+            w.push_back({Warning::Code::check_unavailable, "", 0, 0, 0,
+                         "check: the formulas assume launch and landing at y = 0 in still air; with a launch height or wind there is nothing to compare"});
+            return w;
+        }
+        const auto a = solve(l, Model::analytic), e = solve(l, Model::exact);
+        for (std::size_t i = 0; i < characteristic_table.size(); ++i) {
+            const auto va = value(a, i), ve = value(e, i);
+            if (va && ve && *ve != 0 && std::fabs(*va / *ve - 1) > formulas_check_limit) {
+                const double pct = 100 * (*va / *ve - 1);
+                w.push_back({Warning::Code::formulas_off, std::string(characteristic_table[i].key), pct, -100 * formulas_check_limit,
+                             100 * formulas_check_limit,
+                             fmt::format("the analytic {} differs from the exact solution by {:+.2f} % (more than 1 %)", characteristic_table[i].key, pct)});
+            }
+        }
+    }
+    return w;
+}
+
+}  // namespace midair

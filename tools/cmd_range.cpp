@@ -1,0 +1,185 @@
+// optimal, angles, inverse: the questions of section 4 about the range.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "command.hpp"
+
+namespace midair::cli {
+namespace {
+
+/// --range: a finite length > 0.
+double range_of(const std::optional<std::string>& text, UnitSystem u) {
+    constexpr const char* range = "a finite number > 0 (m)";
+    if (!text) throw UsageError{"--range is required"};
+    const double r = parse_quantity(*text, Dimension::length, u, "range", range);
+    if (!(r > 0 && std::isfinite(r))) throw UsageError{input_message("--range", *text, range)};
+    return r;
+}
+
+json short_input(const Launch& l, UnitSystem u) {
+    return json{{"v0", to_display(l.v0, Dimension::speed, u)}, {"k", l.k}, {"g", l.g}, {"height", to_display(l.height, Dimension::length, u)},
+                {"wind", to_display(l.wind, Dimension::speed, u)}};
+}
+
+std::string input_text(const Throw& t, const char* height_words) {
+    const Launch& l = t.launch;
+    const UnitSystem u = t.units();
+    std::string s = fmt::format("v0 = {:.6g} {}, k = {:.6g} s^2/m^2, g = {} m/s^2", to_display(l.v0, Dimension::speed, u), unit_name(Dimension::speed, u),
+                                l.k, l.g);
+    if (l.height != 0) s += fmt::format(fmt::runtime(height_words), to_display(l.height, Dimension::length, u), unit_name(Dimension::length, u));
+    if (l.wind != 0) s += fmt::format(", wind {:+.6g} {}", to_display(l.wind, Dimension::speed, u), unit_name(Dimension::speed, u));
+    return s;
+}
+
+std::string run_optimal(const Throw& t, const std::string& format) {
+    const auto o = optimal_angle(t.launch, t.model, t.options);
+    const UnitSystem u = t.units();
+    if (format == "json") {
+        json j{{"model", std::string(to_string(t.model))}, {"angle", o.angle}, {"range", to_display(o.range, Dimension::length, u)},
+               {"input", short_input(t.launch, u)}, {"units", units_json(u)}};
+        return j.dump(2) + "\n";
+    }
+    return fmt::format("model: {}\ninput: {}\n\n  optimal angle   theta_opt {:>14.9f} deg\n  maximum range   L_max     {:>14.9f} {}\n", describe(t.model),
+                       input_text(t, ", height {:.6g} {}"), o.angle, to_display(o.range, Dimension::length, u), unit_name(Dimension::length, u));
+}
+
+std::string run_angles(const Throw& t, double range, const std::string& format) {
+    const auto a = angles_for_range(range, t.launch, t.model, t.options);
+    const UnitSystem u = t.units();
+    const auto len = [u](double v) { return to_display(v, Dimension::length, u); };
+    const char* L = unit_name(Dimension::length, u);
+    json j{{"model", std::string(to_string(t.model))}, {"range", len(range)}, {"reachable", a.reachable}};
+    if (a.reachable) j["angles"] = {a.low, a.high};
+    j["max_range"] = len(a.max.range);
+    j["optimal_angle"] = a.max.angle;
+    j["input"] = short_input(t.launch, u);
+    j["units"] = units_json(u);
+    if (!a.reachable)
+        throw Failure{fmt::format("--range = {:.10g} {}: beyond the maximum range {:.10g} {} (at {:.6f} deg) for this speed and drag", len(range), L,
+                                  len(a.max.range), L, a.max.angle),
+                      format == "json" ? j.dump(2) + "\n" : ""};
+    if (format == "json") return j.dump(2) + "\n";
+    return fmt::format("model: {}\ninput: {}, range L = {:.10g} {}\n\n"
+                       "  low angle       {:>14.9f} deg\n  high angle      {:>14.9f} deg{}\n"
+                       "  maximum range   {:>14.9f} {} at {:.9f} deg\n",
+                       describe(t.model), input_text(t, ", launch {:.6g} {} above the landing level"), len(range), L, a.low, a.high,
+                       a.low == a.high && a.low != a.max.angle ? "   (the only angle that lands there)" : "", len(a.max.range), L, a.max.angle);
+}
+
+std::string run_inverse(Throw t, double range, const std::string& format) {
+    const int given = t.v0_given + t.angle_given + t.drag_given;
+    if (given != 2)
+        throw UsageError{fmt::format("--range: give exactly two of --v0, --angle and a drag option (got {}); the third is solved for", given)};
+    const UnitSystem u = t.units();
+    const auto len = [u](double v) { return to_display(v, Dimension::length, u); };
+    const auto spd = [u](double v) { return to_display(v, Dimension::speed, u); };
+    const char* L = unit_name(Dimension::length, u);
+    std::string solved;
+    json j{{"model", std::string(to_string(t.model))}};
+    std::optional<double> angle_high;
+    bool ok = true;
+    if (!t.v0_given) {
+        solved = "v0";
+        auto v = speed_for_range(range, t.launch, t.model, t.options);
+        ok = v.has_value();
+        if (ok) t.launch.v0 = *v;
+    } else if (!t.drag_given) {
+        solved = "k";
+        auto k = drag_for_range(range, t.launch, t.model, t.options);
+        ok = k.has_value();
+        if (ok) t.launch.k = *k;
+    } else {
+        solved = "angle";
+        auto a = angles_for_range(range, t.launch, t.model, t.options);
+        ok = a.reachable;
+        if (ok) t.launch.angle_deg = a.low, angle_high = a.high;
+    }
+    j["solved"] = solved;
+    j["reachable"] = ok;
+    if (!ok) {
+        const std::string why = solved == "v0"  ? "no speed within the domain (v0 <= 1e6 m/s, k v0^2 <= 1e8) reaches it"
+                                : solved == "k" ? "it exceeds the drag-free range at this speed and angle"
+                                                : "it exceeds the maximum range at this speed and drag";
+        j["range"] = len(range);
+        throw Failure{fmt::format("--range = {:.10g} {}: unreachable: {}", len(range), L, why), format == "json" ? j.dump(2) + "\n" : ""};
+    }
+    const double Lr = solve(t.launch, t.model, t.options).range;
+    j["v0"] = spd(t.launch.v0);
+    j["angle"] = t.launch.angle_deg;
+    if (angle_high) j["angles"] = {t.launch.angle_deg, *angle_high};
+    j["k"] = t.launch.k;
+    j["vterm"] = t.launch.k > 0 ? json(spd(1 / std::sqrt(t.launch.k))) : json(nullptr);
+    j["g"] = t.launch.g;
+    j["range"] = len(Lr);
+    j["units"] = units_json(u);
+    if (format == "json") return j.dump(2) + "\n";
+    const char* S = unit_name(Dimension::speed, u);
+    std::string out = fmt::format("model: {}\nsolved for {} so that the range is {:.10g} {}\n\n", describe(t.model), solved, len(range), L);
+    out += fmt::format("  v0     {:>20.12g} {}{}\n", spd(t.launch.v0), S, solved == "v0" ? "   (solved)" : "");
+    out += fmt::format("  angle  {:>20.12g} deg{}\n", t.launch.angle_deg, solved == "angle" ? fmt::format("   (solved; high angle {:.12g})", *angle_high) : "");
+    out += fmt::format("  k      {:>20.12g} s^2/m^2{}\n", t.launch.k,
+                       solved == "k" ? fmt::format("   (solved; V_term = {:.10g} {})", spd(1 / std::sqrt(t.launch.k)), S) : "");
+    out += fmt::format("  range  {:>20.12g} {}   (check: solve with these values)\n", len(Lr), L);
+    return out;
+}
+
+struct RangeOptions {
+    LaunchOptions launch;
+    std::optional<std::string> range;
+    std::string format = "text";
+};
+
+}  // namespace
+
+void add_range_commands(CLI::App& app, Registry& r) {
+    {
+        auto o = std::make_shared<RangeOptions>();
+        auto* sub = app.add_subcommand("optimal", "the launch angle of maximum range, and that range (Table 2)");
+        add_launch_options(sub, o->launch, true, Need::v0_only);
+        add_format_option(sub, o->format, {"text", "json"});
+        sub->footer("Examples:\n  midair optimal --v0 55 --ball baseball\n  midair optimal --v0 70 --ball tennis --model exact --format json\n");
+        r.push_back({sub, [o](Context& ctx) {
+                         choice("--format", o->format, {"text", "json"});
+                         const Throw t = resolve_launch(o->launch, {true, false, true});
+                         ctx.out << explained(t, [&] { return run_optimal(t, o->format); });
+                         return 0;
+                     }});
+    }
+    {
+        auto o = std::make_shared<RangeOptions>();
+        auto* sub = app.add_subcommand("angles", "both launch angles that give a range (the line L = const of Figure 4)");
+        add_text(sub, "--range", o->range, "L", "target range L, m (> 0)")->required();
+        add_launch_options(sub, o->launch, true, Need::v0_only);
+        add_format_option(sub, o->format, {"text", "json"});
+        sub->footer("Exit status 1 when the range is beyond the maximum range.\nExamples:\n"
+                    "  midair angles --range 60 --v0 70 --ball tennis\n  midair angles --range 60 --v0 55 --ball baseball --model exact --format json\n");
+        r.push_back({sub, [o](Context& ctx) {
+                         choice("--format", o->format, {"text", "json"});
+                         const Throw t = resolve_launch(o->launch, {true, false, true});
+                         const double range = range_of(o->range, t.units());
+                         ctx.out << explained(t, [&] { return run_angles(t, range, o->format); });
+                         return 0;
+                     }});
+    }
+    {
+        auto o = std::make_shared<RangeOptions>();
+        auto* sub = app.add_subcommand("inverse", "the speed, drag or angle that gives a range, from the other two");
+        add_text(sub, "--range", o->range, "L", "target range L, m (> 0)")->required();
+        add_launch_options(sub, o->launch, true, Need::optional);
+        add_format_option(sub, o->format, {"text", "json"});
+        sub->footer("Give exactly two of --v0, --angle and a drag option; exit status 1 when unreachable.\nExamples:\n"
+                    "  midair inverse --range 100 --angle 30 --k 0.002 --model exact      # the speed\n"
+                    "  midair inverse --range 100 --v0 60 --angle 30 --model exact        # the drag k (and V_term)\n"
+                    "  midair inverse --range 60 --v0 70 --ball tennis                    # the angle (low and high)\n");
+        r.push_back({sub, [o](Context& ctx) {
+                         choice("--format", o->format, {"text", "json"});
+                         const Throw t = resolve_launch(o->launch, {false, false, false});
+                         const double range = range_of(o->range, t.units());
+                         ctx.out << explained(t, [&] { return run_inverse(t, range, o->format); });
+                         return 0;
+                     }});
+    }
+}
+
+}  // namespace midair::cli

@@ -1,0 +1,176 @@
+// solve, compare, trajectory: one launch.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "command.hpp"
+
+namespace midair::cli {
+namespace {
+
+std::string fmt_num(double v) { return format_significant(v, 7); }
+
+std::string run_solve(const Throw& t, const std::string& format, bool check, Context& ctx) {
+    const auto c = solve(t.launch, t.model, t.options);
+    const auto warnings = validity_warnings(t, check);
+    const UnitSystem u = t.units();
+    if (format == "json") {
+        json j = characteristics_json(c, u);
+        j["input"] = input_json(t.launch, u);
+        j["units"] = units_json(u);
+        j["warnings"] = warnings_json(warnings);
+        return j.dump(2) + "\n";
+    }
+    for (const auto& w : warnings) ctx.err << ctx.name << ": warning: " << w.message << "\n";
+    std::string out = fmt::format("model: {}\ninput: {}\n\n", describe(t.model, t.launch), input_line(t));
+    for (std::size_t i = 0; i < characteristic_table.size(); ++i) {
+        const auto v = shown(c, i, u);
+        const auto& q = characteristic_table[i];
+        out += fmt::format("  {:<16}{:<9}{:>14} {}\n", q.name, q.symbol, v ? fmt_num(*v) : "none",
+                           v ? unit_of(i, u) : (t.launch.k == 0 ? "(no drag)" : "(with wind)"));
+    }
+    return out;
+}
+
+std::string run_compare(const Throw& t, const std::string& format) {
+    const auto a = solve(t.launch, Model::analytic), e = solve(t.launch, Model::exact);
+    const UnitSystem u = t.units();
+    std::vector<std::optional<double>> err(characteristic_table.size());
+    for (std::size_t i = 0; i < err.size(); ++i) {
+        const auto va = value(a, i), ve = value(e, i);
+        if (va && ve && *ve != 0) err[i] = 100 * (*va - *ve) / std::fabs(*ve);
+        else if (va && ve && *va == *ve) err[i] = 0.0;
+    }
+    if (format == "json") {
+        json j{{"input", input_json(t.launch, u)}, {"units", units_json(u)}, {"analytic", characteristics_json(a, u)}, {"exact", characteristics_json(e, u)}};
+        json ej;
+        for (std::size_t i = 0; i < err.size(); ++i) ej[std::string(characteristic_table[i].key)] = err[i] ? json(*err[i]) : json(nullptr);
+        j["error_percent"] = ej;
+        return j.dump(2) + "\n";
+    }
+    std::string out = fmt::format("input: {}\nerror = (analytic - exact) / |exact|\n\n", input_line(t));
+    out += fmt::format("  {:<16}{:<9}{:<5}{:>14}{:>14}{:>11}\n", "quantity", "", "unit", "analytic", "exact", "error %");
+    for (std::size_t i = 0; i < err.size(); ++i) {
+        const auto va = shown(a, i, u), ve = shown(e, i, u);
+        const auto& q = characteristic_table[i];
+        out += fmt::format("  {:<16}{:<9}{:<5}{:>14}{:>14}{:>11}\n", q.name, q.symbol, unit_of(i, u), va ? fmt_num(*va) : "none",
+                           ve ? fmt_num(*ve) : "none", err[i] ? fmt::format("{:+.3f}", *err[i]) : "-");
+    }
+    return out;
+}
+
+std::string run_trajectory(const Throw& t, const std::string& format, int points, const std::string& curve) {
+    const UnitSystem u = t.units();
+    auto len = [u](double v) { return to_display(v, Dimension::length, u); };
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+    std::string formula;
+    if (t.model == Model::analytic) {
+        const AnalyticLaunch al(t.launch);
+        const auto& c = al.characteristics();
+        const bool by_x = curve == "x";
+        columns = by_x ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"t", "y"};
+        formula = by_x ? "y(x), formula (5)" : "y(t), formula (9)";
+        const double end = by_x ? c.range : c.flight_time;
+        for (int i = 0; i < points; ++i) {
+            const double s = end * i / (points - 1);
+            rows.push_back({by_x ? len(s) : s, len(by_x ? al.height_at_x(s) : al.height_at_t(s))});
+        }
+    } else {
+        columns = {"t", "x", "y", "vx", "vy"};
+        std::vector<State> st;
+        if (t.model == Model::exact) {
+            st = ExactLaunch(t.launch).sample(points);
+            formula = "exact: system (1) integrated by Dormand-Prince 5(4), tolerance 1e-12";
+        } else if (t.model == Model::rk4) {
+            st = sample_rk4(t.launch, points, t.options.rk4_step);
+            formula = fmt::format("rk4: classical Runge-Kutta, step {} s", t.options.rk4_step);
+        } else {
+            st = sample_parabolic(t.launch, points);
+            formula = "parabolic: no drag";
+        }
+        for (const auto& s : st) rows.push_back({s.t, len(s.x), len(s.y), velocity_to_display(s.vx, u), velocity_to_display(s.vy, u)});
+    }
+    if (format == "json") {
+        json j{{"model", std::string(to_string(t.model))}, {"curve", formula}, {"input", input_json(t.launch, u)},
+               {"units", units_json(u)}, {"columns", columns}, {"points", rows}};
+        return j.dump() + "\n";
+    }
+    std::string out;
+    for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
+    out += "\n";
+    for (const auto& r : rows) {
+        for (std::size_t i = 0; i < r.size(); ++i) out += fmt::format("{}{}", i ? "," : "", r[i]);
+        out += "\n";
+    }
+    return out;
+}
+
+}  // namespace
+
+void add_solve_commands(CLI::App& app, Registry& r) {
+    {
+        auto o = std::make_shared<LaunchOptions>();
+        auto format = std::make_shared<std::string>("text");
+        auto check = std::make_shared<bool>(false);
+        auto* sub = app.add_subcommand("solve", "the seven characteristics of one launch with one model");
+        add_launch_options(sub, *o, true);
+        add_format_option(sub, *format, {"text", "json"});
+        sub->add_flag("--check", *check, "also compute the exact solution and warn where the formulas are off by more than 1 %");
+        sub->footer(
+            "Examples:\n"
+            "  midair solve --v0 55 --angle 45 --ball baseball\n"
+            "  midair solve --v0 80 --angle 45 --k 0.022 --model exact --format json\n"
+            "  midair solve --v0 30 --angle 30 --mass 0.057 --diameter 0.067 --cd 0.55\n"
+            "  midair solve --v0 70 --angle 20 --vterm 22 --model rk4 --step 0.0005\n"
+            "  midair solve --v0 90mph --angle 30 --ball baseball-mlb --height 3ft --wind -5mph --model exact --units imperial\n"
+            "  midair solve --v0 20 --angle -10 --height 30 --k 0.002 --model exact     # thrown downward from a cliff\n");
+        r.push_back({sub, [o, format, check](Context& ctx) {
+                         choice("--format", *format, {"text", "json"});
+                         const Throw t = resolve_launch(*o);
+                         ctx.out << explained(t, [&] { return run_solve(t, *format, *check, ctx); });
+                         return 0;
+                     }});
+    }
+    {
+        auto o = std::make_shared<LaunchOptions>();
+        auto format = std::make_shared<std::string>("text");
+        auto* sub = app.add_subcommand("compare", "analytic formulas against the exact solution, error of each characteristic in %");
+        add_launch_options(sub, *o, false);
+        add_format_option(sub, *format, {"text", "json"});
+        sub->footer("Examples:\n  midair compare --v0 80 --angle 45 --ball shuttlecock\n"
+                    "  midair compare --v0 55 --angle 20 --k 0.000625 --format json\n");
+        r.push_back({sub, [o, format](Context& ctx) {
+                         choice("--format", *format, {"text", "json"});
+                         const Throw t = resolve_launch(*o);
+                         ctx.out << explained(t, [&] { return run_compare(t, *format); });
+                         return 0;
+                     }});
+    }
+    {
+        auto o = std::make_shared<LaunchOptions>();
+        auto format = std::make_shared<std::string>("csv");
+        auto points = std::make_shared<std::string>("101");
+        auto curve = std::make_shared<std::string>("x");
+        auto* sub = app.add_subcommand("trajectory", "points of the trajectory: x,y (5) or t,y (9) for analytic; t,x,y,vx,vy otherwise");
+        add_launch_options(sub, *o, true);
+        sub->add_option("--points", *points, "number of points, 2..1000000 (default 101)")->type_name("N");
+        sub->add_option("--curve", *curve, "analytic model only: x (default, y(x) by (5)) | t (y(t) by (9))")->type_name("x|t");
+        add_format_option(sub, *format, {"csv", "json"});
+        sub->footer("Examples:\n  midair trajectory --v0 55 --angle 45 --ball baseball            # x,y by formula (5)\n"
+                    "  midair trajectory --v0 55 --angle 45 --ball baseball --curve t  # t,y by formula (9)\n"
+                    "  midair trajectory --v0 80 --angle 45 --k 0.022 --model exact --points 200 --format json\n");
+        r.push_back({sub, [o, format, points, curve](Context& ctx) {
+                         choice("--format", *format, {"csv", "json"});
+                         choice("--curve", *curve, {"x", "t"});
+                         const Throw t = resolve_launch(*o);
+                         const auto n = parse_count(*points, 2, 1000000, "points");
+                         if (*curve != "x" && t.model != Model::analytic)
+                             throw UsageError{fmt::format("--curve = {}: only for --model analytic; other models print t,x,y,vx,vy", *curve)};
+                         ctx.out << explained(t, [&] { return run_trajectory(t, *format, int(n), *curve); });
+                         return 0;
+                     }});
+    }
+}
+
+}  // namespace midair::cli

@@ -1,0 +1,114 @@
+// Shared by the command families of the CLI (tools/cmd_*.cpp): the context a command runs
+// in, the failures it reports, the launch options defined once, and the output helpers.
+// No rule of a throw here: drag, air, heights, units and warnings come from the library
+// (midair/throw.hpp, midair/units.hpp, midair/warnings.hpp).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "midair/midair.hpp"
+
+namespace midair::cli {
+
+using json = nlohmann::ordered_json;
+
+/// Where a command writes, and whether stderr is a terminal (progress bars).
+struct Context {
+    std::ostream& out;
+    std::ostream& err;
+    bool err_is_terminal = false;
+    std::string name;  ///< "midair solve", for messages
+};
+
+/// Bad input: one line on stderr, exit status 2.
+struct UsageError {
+    std::string message;
+};
+
+/// A well-formed request without a solution, or a program midair needs that failed: exit
+/// status 1, one line on stderr, and `out` (JSON for --format json) on stdout.
+struct Failure {
+    std::string message;
+    std::string out;
+};
+
+/// A command: its CLI11 subcommand and what runs it (returns the exit status; output is
+/// written to ctx.out only when the whole command succeeded, except streaming sweeps).
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<int(Context&)> run;
+};
+
+/// Each family adds its subcommands; state lives in the lambdas' captures.
+using Registry = std::vector<Command>;
+void add_solve_commands(CLI::App& app, Registry& r);    // solve, compare, trajectory
+void add_range_commands(CLI::App& app, Registry& r);    // optimal, angles, inverse
+void add_grid_commands(CLI::App& app, Registry& r);     // sweep, contour, nomogram
+void add_paper_commands(CLI::App& app, Registry& r);    // paper, plot
+void add_data_commands(CLI::App& app, Registry& r);     // fit, air, balls
+
+// ---------------------------------------------------------------- options
+/// An option whose value is kept as typed (nullopt: not given; "" given empty).
+CLI::Option* add_text(CLI::App* app, const std::string& flags, std::optional<std::string>& to, const std::string& type,
+                      const std::string& help);
+
+/// Which of --v0 and --angle a command requires.
+enum class Need { both, v0_only, optional };
+
+/// The launch options of every command that takes a throw, once: --v0 --angle, drag
+/// (--k --vterm --ball --mass --diameter --cd --rho), air (--altitude --temperature
+/// --pressure --humidity), --g --height --landing-height --wind, and with_model --model
+/// --step; plus --units.
+struct LaunchOptions {
+    ThrowInput input;
+    std::string units = "si";
+};
+void add_launch_options(CLI::App* app, LaunchOptions& o, bool with_model, Need need = Need::both);
+void add_air_options(CLI::App* app, ThrowInput& in);
+void add_units_option(CLI::App* app, std::string& units);
+void add_format_option(CLI::App* app, std::string& format, std::initializer_list<const char*> choices);
+
+/// Resolves the launch options (units, drag, air, heights, model) by the library's rules.
+Throw resolve_launch(LaunchOptions& o, const ThrowRules& rules = {});
+
+/// The value unless it is one of `allowed`: UsageError naming the option.
+const std::string& choice(const std::string& option, const std::string& value, std::initializer_list<const char*> allowed);
+
+/// Runs f; an invalid_input that a model or solver throws is restated in the user's terms.
+template <class F>
+auto explained(const Throw& t, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const invalid_input& e) {
+        throw t.explain(e);
+    }
+}
+
+/// A model name (--model) by the library's parser.
+Model model_of(const std::string& option, const std::string& name);
+
+// ---------------------------------------------------------------- output
+/// The "units" member of JSON output.
+json units_json(UnitSystem u);
+/// The launch as JSON input (v0, angle, k, g, height, wind) in the output units.
+json input_json(const Launch& l, UnitSystem u);
+/// "model" and the seven characteristics (null where none) in the output units.
+json characteristics_json(const Characteristics& c, UnitSystem u);
+/// Characteristic i of c in the output units, and its unit.
+std::optional<double> shown(const Characteristics& c, std::size_t i, UnitSystem u);
+const char* unit_of(std::size_t i, UnitSystem u);
+/// "v0 = 55 m/s, angle = 45 deg, k = 0.000625 s^2/m^2 (baseball preset), g = 9.81 m/s^2"
+std::string input_line(const Throw& t);
+/// Warnings as the JSON "warnings" array (their messages).
+json warnings_json(const std::vector<Warning>& w);
+
+}  // namespace midair::cli
