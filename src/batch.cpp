@@ -117,8 +117,13 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
                    out.impact_angle.size(), out.asymptote_x.size(), out.status.size()})
         n = std::min(n, s);
     const SimdIsa isa = model == Model::analytic ? batch_isa() : SimdIsa::scalar;
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    auto invalid = [&](std::size_t i) {
+        out.range[i] = out.apex_x[i] = out.max_height[i] = out.flight_time[i] = nan;
+        out.ascent_time[i] = out.impact_angle[i] = out.asymptote_x[i] = nan;
+        out.status[i] = LaneStatus::invalid_input;
+    };
     auto lanes = [&](std::size_t lo, std::size_t hi) {
-        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
         for (std::size_t i = lo + analytic_simd(isa, in, out, lo, hi); i < hi; ++i) {
             try {
                 Characteristics c = solve({in.v0[i], in.angle_deg[i], in.k[i], in.g}, model, options);
@@ -131,25 +136,38 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
                 out.asymptote_x[i] = c.asymptote_x.value_or(std::numeric_limits<double>::infinity());
                 out.status[i] = LaneStatus::ok;
             } catch (...) {  // invalid_input, or bad_alloc in the exact trajectory: a bad lane
-                out.range[i] = out.apex_x[i] = out.max_height[i] = out.flight_time[i] = nan;
-                out.ascent_time[i] = out.impact_angle[i] = out.asymptote_x[i] = nan;
-                out.status[i] = LaneStatus::invalid_input;
+                invalid(i);
             }
         }
+        // never ok with a non-finite output: the domain is meant to exclude it (the property
+        // tests walk its boundary), and should a lane still overflow it is invalid, not ok
+        for (std::size_t i = lo; i < hi; ++i)
+            if (out.status[i] == LaneStatus::ok &&
+                !(std::isfinite(out.range[i]) && std::isfinite(out.apex_x[i]) && std::isfinite(out.max_height[i]) &&
+                  std::isfinite(out.flight_time[i]) && std::isfinite(out.ascent_time[i]) && std::isfinite(out.impact_angle[i]) &&
+                  (std::isfinite(out.asymptote_x[i]) || (out.asymptote_x[i] == std::numeric_limits<double>::infinity() && (in.k[i] == 0 || model == Model::parabolic)))))
+                invalid(i);
     };
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     // a thread costs ~100 us to start and join here (docs/performance.md): worth it when its
     // share takes longer, i.e. >= 8192 SIMD analytic lanes or >= 64 lanes of the other models
     const std::size_t min_lanes = model == Model::analytic && isa != SimdIsa::scalar ? 8192 : 64;
     threads = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / min_lanes)));
+    // std::thread joined here, not std::jthread: clang 14's libc++ (emscripten's) has none
+    std::vector<std::thread> pool;
+    const std::size_t per = ((n + threads - 1) / threads + 7) / 8 * 8;  // whole vectors a thread
+    std::size_t started_to = std::min(n, per);
     try {
-        std::vector<std::jthread> pool;
-        const std::size_t per = ((n + threads - 1) / threads + 7) / 8 * 8;  // whole vectors a thread
-        for (unsigned t = 1; t < threads; ++t) pool.emplace_back(lanes, std::min(n, t * per), std::min(n, (t + 1) * per));
-        lanes(0, std::min(n, per));
+        for (unsigned t = 1; t < threads; ++t) {
+            pool.emplace_back(lanes, std::min(n, t * per), std::min(n, (t + 1) * per));
+            started_to = std::min(n, (t + 1) * per);
+        }
     } catch (...) {
-        lanes(0, n);  // no thread could be started: do it all here (idempotent per lane)
+        // no further thread could be started: the lanes it would have taken are done here
     }
+    lanes(0, std::min(n, per));
+    if (started_to < n) lanes(started_to, n);
+    for (auto& th : pool) th.join();
     return n;
 }
 

@@ -4,10 +4,10 @@
 // Notation: q = (v0, theta0 in degrees, k[, h0]) the parameters, r(q) the residuals
 // (model minus data), J = dr/dq, m = size of r, n = size of q.
 #include "midair/fit.hpp"
+#include "midair/launch.hpp"
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/NonLinearOptimization>
-#include <unsupported/Eigen/NumericalDiff>
 #include <boost/numeric/odeint.hpp>
 
 #include <fmt/format.h>
@@ -79,6 +79,8 @@ bool residuals(const Data& d, const Eigen::VectorXd& q, Eigen::VectorXd& r) {
     return r.allFinite();
 }
 
+/// Residuals and their Jacobian for Eigen's Levenberg-Marquardt. With fix_k the parameter
+/// vector omits k (held at 0: the fit on the bound k >= 0).
 struct Functor {
     using Scalar = double;
     using InputType = Eigen::VectorXd;
@@ -87,12 +89,40 @@ struct Functor {
     enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
     const Data* d = nullptr;
     int n = 3, m = 0;
-    Functor() = default;
-    Functor(const Data* data, int inputs, int values) : d(data), n(inputs), m(values) {}
+    bool fix_k = false;
     int inputs() const { return n; }
     int values() const { return m; }
+    /// the full parameter vector (v0, angle, k[, h0]) of a reduced one
+    Eigen::VectorXd full(const Eigen::VectorXd& q) const {
+        if (!fix_k) return q;
+        Eigen::VectorXd f(n + 1);
+        f << q[0], q[1], 0.0, q.tail(n - 2);
+        return f;
+    }
     int operator()(const Eigen::VectorXd& q, Eigen::VectorXd& r) const {
-        if (!residuals(*d, q, r)) r.setConstant(1e12);  // a wall: the optimizer shortens its step
+        if (!residuals(*d, full(q), r)) r.setConstant(1e12);  // a wall: the optimizer shortens its step
+        return 0;
+    }
+    /// Central differences with a step of 1e-6 of each parameter's own scale, floored by its
+    /// natural scale (v0 itself; 1 degree; k: 1/v0^2, i.e. 1e-6 in p = k v0^2; height:
+    /// v0^2/g): truncation ~1e-12 relative, against the integration's 1e-12 noise a
+    /// Jacobian good to ~1e-6. The floor matters at k ~ 0 (drag-free data), where a step
+    /// relative to k alone vanishes into the noise.
+    int df(const Eigen::VectorXd& q, Eigen::MatrixXd& J) const {
+        J.resize(m, n);
+        Eigen::VectorXd qp = q, rp(m), rm(m);
+        const double v0 = std::max(std::fabs(q[0]), 1e-3);
+        for (int j = 0; j < n; ++j) {
+            const int role = fix_k && j >= 2 ? j + 1 : j;  // 0 v0, 1 angle, 2 k, 3 height
+            const double natural = role == 0 ? v0 : role == 1 ? 1.0 : role == 2 ? 1 / (v0 * v0) : v0 * v0 / d->g;
+            const double h = 1e-6 * std::max(std::fabs(q[j]), natural);
+            qp[j] = q[j] + h;
+            (*this)(qp, rp);
+            qp[j] = q[j] - h;
+            (*this)(qp, rm);
+            qp[j] = q[j];
+            J.col(j) = (rp - rm) / (2 * h);
+        }
         return 0;
     }
 };
@@ -147,7 +177,7 @@ Eigen::VectorXd start(const Data& d) {
 FitResult fit_trajectory(std::span<const double> t, std::span<const double> x, std::span<const double> y, const FitOptions& options) {
     if (x.size() != y.size() || (!t.empty() && t.size() != x.size()))
         throw invalid_input("data", fmt::format("{} t, {} x, {} y values", t.size(), x.size(), y.size()), "columns of equal length");
-    if (!(options.g > 0 && options.g <= 1e4)) throw invalid_input("g", format_value(options.g), "a finite number in (0, 1e4] (m/s^2)");
+    if (!(options.g >= min_gravity && options.g <= 1e4)) throw invalid_input("g", format_value(options.g), domain::g);
     const bool timed = !t.empty();
     const std::size_t npts = x.size();
     for (std::size_t i = 0; i < npts; ++i) {
@@ -179,24 +209,36 @@ FitResult fit_trajectory(std::span<const double> t, std::span<const double> x, s
     if (!(indep.back() > indep.front()))
         throw fit_failure(fmt::format("all points have the same {}: the data span no flight", timed ? "t" : "x"));
 
-    Eigen::VectorXd q = start(d);
-    Functor f(&d, n, m);
-    // central differences with a relative step of 1e-6 (epsfcn = 1e-12): truncation ~1e-12,
-    // against the integration's 1e-12 relative noise a Jacobian good to ~1e-6
-    Eigen::NumericalDiff<Functor, Eigen::Central> nd(f, 1e-12);
-    Eigen::LevenbergMarquardt<Eigen::NumericalDiff<Functor, Eigen::Central>> lm(nd);
-    lm.parameters.maxfev = 4000;
-    lm.parameters.xtol = 1e-12;
-    lm.parameters.ftol = 1e-12;
-    auto status = lm.minimize(q);
     using namespace Eigen::LevenbergMarquardtSpace;
-    if (status == ImproperInputParameters || status == TooManyFunctionEvaluation || status == UserAsked)
-        throw fit_failure(fmt::format("the fit did not converge (Levenberg-Marquardt status {})", int(status)));
+    auto minimize = [&](Functor& f, Eigen::VectorXd& q) {
+        Eigen::LevenbergMarquardt<Functor> lm(f);
+        lm.parameters.maxfev = 4000;
+        lm.parameters.xtol = 1e-12;
+        lm.parameters.ftol = 1e-12;
+        auto status = lm.minimize(q);
+        if (status == ImproperInputParameters || status == TooManyFunctionEvaluation || status == UserAsked)
+            throw fit_failure(fmt::format("the fit did not converge (Levenberg-Marquardt status {})", int(status)));
+        return int(lm.iter);
+    };
+    Eigen::VectorXd q = start(d);
+    Functor f{&d, n, m, false};
+    int iterations = minimize(f, q);
+    // k >= 0: an optimum below 0 means the constrained optimum lies on the bound; refit
+    // the other parameters with k = 0 (drag-free data give k = 0, not a failure)
+    bool at_bound = false;
+    if (q[2] < 0) {
+        Functor fr{&d, n - 1, m, true};
+        Eigen::VectorXd qr(n - 1);
+        qr << q[0], q[1], q.tail(n - 3);
+        iterations += minimize(fr, qr);
+        q = fr.full(qr);
+        at_bound = true;
+    }
 
     Eigen::VectorXd r(m);
     if (!residuals(d, q, r)) throw fit_failure("the fit ended where the model cannot be evaluated");
     Eigen::MatrixXd J(m, n);
-    nd.df(q, J);
+    f.df(q, J);
     // rank: singular values of J with equilibrated columns; below 1e-9 of the largest the
     // data cannot tell the parameters apart (their errors would exceed 1e9 times the noise)
     Eigen::VectorXd scale = J.colwise().norm().transpose();
@@ -209,8 +251,10 @@ FitResult fit_trajectory(std::span<const double> t, std::span<const double> x, s
     if (!(sv[n - 1] > 1e-9 * sv[0]))
         throw fit_failure(fmt::format("the data cannot determine v0, angle and k{} (condition number {:.3g})",
                                       options.fit_height ? " and the height" : "", sv[0] / sv[n - 1]));
-    const double rss = r.squaredNorm(), s2 = rss / (m - n);
-    // covariance s^2 (J^T J)^-1 = s^2 D^-1 V S^-2 V^T D^-1 (D = diag(scale))
+    // s^2 = RSS / (m - n): with k on its bound the fit has one parameter less
+    const double rss = r.squaredNorm(), s2 = rss / (m - n + (at_bound ? 1 : 0));
+    // covariance s^2 (J^T J)^-1 = s^2 D^-1 V S^-2 V^T D^-1 (D = diag(scale)); at the bound
+    // the k row is the one-sided spread of the unconstrained problem
     Eigen::MatrixXd Vs = svd.matrixV() * sv.cwiseInverse().asDiagonal();
     Eigen::MatrixXd cov = s2 * scale.cwiseInverse().asDiagonal() * (Vs * Vs.transpose()) * scale.cwiseInverse().asDiagonal();
 
@@ -222,7 +266,8 @@ FitResult fit_trajectory(std::span<const double> t, std::span<const double> x, s
     if (options.fit_height) res.height = est(3);
     res.residual_rms = std::sqrt(rss / m);
     res.points = int(npts);
-    res.iterations = int(lm.iter);
+    res.iterations = iterations;
+    res.k_at_bound = at_bound;
     // residuals in the order of the input points
     res.residuals.assign(std::size_t(m), 0.0);
     for (std::size_t s = 0; s < npts; ++s) {

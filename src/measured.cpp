@@ -171,6 +171,7 @@ MeasuredPoints read_points_file(const std::string& path, const ReadOptions& o) {
     in.read(text.data(), std::streamsize(text.size()));
     text.resize(std::size_t(in.gcount()));
     if (in.bad()) c.fail("cannot be read (an I/O error)");
+    if (text.find('\0') != std::string::npos) c.fail("a binary file (it holds a NUL byte); must be a text file of points");
     if (text.size() > max_points_file_bytes)
         c.fail(fmt::format("larger than {} MiB; must be a file of points (at most {} bytes)", max_points_file_bytes >> 20, max_points_file_bytes));
     return read_points(text, path, o);

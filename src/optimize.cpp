@@ -21,7 +21,7 @@ namespace {
 constexpr double rad = std::numbers::pi / 180;
 
 void check_range(double range) {
-    if (!(range > 0 && std::isfinite(range))) throw invalid_input("range", format_value(range), "a finite number > 0 (m)");
+    if (!(range > 0 && std::isfinite(range))) throw invalid_input("range", format_value(range), domain::range);
 }
 
 /// The range, or nullopt where the flight never comes down to a landing level above the
@@ -135,6 +135,12 @@ Optimum optimal_angle(const Launch& launch, Model m, const SolveOptions& o) {
     Launch probe = launch;
     probe.angle_deg = 45;
     validate(probe);
+    if (launch.height < 0) {
+        // the vertical throw rises highest: if it does not reach the landing level, no angle
+        // does (the model throws invalid_input("height") naming how high the level may be)
+        probe.angle_deg = 90;
+        solve(probe, m, o);
+    }
     if (auto a = newton_optimum(launch, optimum_guess(launch, m, o), m, o)) return {*a, range_at(launch, *a, m, o)};
     // bracketing: Brent, then the root of the five-point dL/dtheta by TOMS 748
     auto negL = [&](double a) { return -range_at(launch, a, m, o); };
@@ -220,6 +226,8 @@ std::optional<double> speed_for_range(double range, const Launch& launch, Model 
 
 std::optional<double> drag_for_range(double range, const Launch& launch, Model m, const SolveOptions& o) {
     check_range(range);
+    if (m == Model::parabolic)
+        throw invalid_input("model", "parabolic", "a model with drag (analytic, exact or rk4): the parabolic model's range does not depend on k");
     Launch l = launch;
     l.k = 0;
     validate(l);

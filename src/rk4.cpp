@@ -1,5 +1,7 @@
 #include "midair/rk4.hpp"
 
+#include "midair/exact.hpp"
+
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -44,25 +46,30 @@ double hermite_d(const Y& a, const Y& da, const Y& b, const Y& db, int i, double
 }
 
 /// Fraction of the step, after fraction lo, where component i of the Hermite cubic crosses
-/// zero (it changes sign over [lo, 1]): bisection to a bracket, then Newton on the cubic.
+/// zero (it changes sign over [lo, 1]): bisection to a bracket of 2^-10 of its own upper
+/// end (relative, so that a crossing at 1e-12 of the step -- a flight far shorter than the
+/// step -- is found as precisely as one in mid-step), then Newton on the cubic kept inside
+/// the bracket.
 double crossing(const Y& a, const Y& da, const Y& b, const Y& db, int i, double h, double lo = 0) {
     double hi = 1;
     double flo = hermite(a, da, b, db, i, h, lo);
-    for (int it = 0; it < 30; ++it) {
+    for (int it = 0; it < 1100 && hi - lo > 0x1p-10 * hi; ++it) {
         double mid = 0.5 * (lo + hi), fm = hermite(a, da, b, db, i, h, mid);
         if ((fm > 0) == (flo > 0)) lo = mid, flo = fm; else hi = mid;
     }
     double tau = 0.5 * (lo + hi);
-    for (int it = 0; it < 3; ++it) {
+    for (int it = 0; it < 4; ++it) {
         double d = hermite_d(a, da, b, db, i, h, tau) * h;
         if (d == 0) break;
-        tau -= hermite(a, da, b, db, i, h, tau) / d;
+        const double next = tau - hermite(a, da, b, db, i, h, tau) / d;
+        if (!(next >= lo && next <= hi)) break;
+        tau = next;
     }
     return tau;
 }
 
 void check_step(double step) {
-    if (!(step > 0 && step <= 1)) throw invalid_input("step", format_value(step), "a number in (0, 1] (s)");
+    if (!(step > 0 && step <= 1)) throw invalid_input("step", format_value(step), domain::step);
 }
 
 Y initial(const Launch& l) {
@@ -82,6 +89,23 @@ Characteristics solve_rk4(const Launch& launch, double h) {
         throw invalid_input("step", format_value(h),
                             fmt::format("at most {:.6g} s for this launch (g k v0 step <= {}; rk4 is unstable beyond)",
                                         rk4_max_rate_step / rate, rk4_max_rate_step));
+    // The step must resolve the flight in at most rk4_max_steps steps (beyond, the loop would
+    // stop before the impact): checked against the exact model's flight time (a few
+    // microseconds against rk4's milliseconds). A flight much shorter than the step is fine:
+    // RK4 and the Hermite events are exact on the parabola, and the drag's error is set by
+    // g k V step, which the stability limit above bounds.
+    const double T = solve_exact(launch).flight_time;
+    if (T > rk4_max_steps * h)
+        throw invalid_input("step", format_value(h),
+                            fmt::format("at least {:.6g} s for this flight (T = {:.6g} s: rk4 takes {:g} steps at most; or use the exact model)",
+                                        T / rk4_max_steps, T, rk4_max_steps));
+    // the asymptote's tail decays like exp(-g sqrt(k) t): 28 / (g sqrt k) to reach 1e-12
+    const double tail_time = launch.k > 0 && launch.wind == 0 ? std::log(1e12) / (launch.g * std::sqrt(launch.k)) : 0;
+    if (tail_time > rk4_max_steps * h)
+        throw invalid_input("step", format_value(h),
+                            fmt::format("at least {:.6g} s for this launch (the asymptote's tail lasts ~{:.3g} s: rk4 takes {:g} steps at most; "
+                                        "or use the exact model)",
+                                        tail_time / rk4_max_steps, tail_time, rk4_max_steps));
     const System f{launch.g, launch.k, launch.wind};
     Characteristics r;
     r.model = Model::rk4;
@@ -89,9 +113,8 @@ Characteristics solve_rk4(const Launch& launch, double h) {
     double t = 0;
     bool apex = s[3] <= 0;  // level or downward from a height: the launch point is the apex
     if (apex) r.ascent_time = 0, r.apex_x = 0, r.max_height = launch.height;
-    // generous cap on the number of steps: 1e8 (the flight time of the domain's slowest
-    // launches is far below 1e5 s at the finest allowed steps of interest)
-    for (long n = 0; n < 100000000; ++n) {
+    bool landed = false;
+    for (long n = 0; n < long(2 * rk4_max_steps) && !landed; ++n) {
         Y ds = f(s);
         Y s1 = rk4_step(f, s, h);
         Y ds1 = f(s1);
@@ -111,15 +134,18 @@ Characteristics solve_rk4(const Launch& launch, double h) {
             r.range = hermite(s, ds, s1, ds1, 0, h, tau);
             double vx = hermite(s, ds, s1, ds1, 2, h, tau), vy = hermite(s, ds, s1, ds1, 3, h, tau);
             r.impact_angle = std::atan2(vy, vx) * rad2deg;
+            landed = true;
             break;
         }
         s = s1;
         t += h;
     }
+    // unreachable within the limits above (T <= rk4_max_steps h); never report zeros
+    if (!landed) throw invalid_input("step", format_value(h), "a step with which rk4 reaches the impact (it did not); use the exact model");
     if (launch.k == 0 || launch.wind != 0) return r;  // no asymptote without drag or with wind
     // asymptote: continue until the remaining drift vx / (g sqrt k) is below 1e-12 of x
     const double decay = launch.g * std::sqrt(launch.k);
-    for (long n = 0; n < 100000000; ++n) {
+    for (long n = 0; n < long(2 * rk4_max_steps); ++n) {
         double tail = s[2] / decay;
         if (tail <= 1e-12 * std::fabs(s[0]) || s[2] <= 0) break;
         s = rk4_step(f, s, h);

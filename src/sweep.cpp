@@ -87,7 +87,14 @@ void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std
             errors[t] = std::current_exception();
         }
     };
-    std::vector<std::jthread> pool;
+    // std::thread (clang 14's libc++ has no std::jthread), joined after the pool's release
+    std::vector<std::thread> pool;
+    struct Join {
+        std::vector<std::thread>& pool;
+        ~Join() {
+            for (auto& th : pool) th.join();
+        }
+    } join{pool};
     try {
         for (unsigned t = 1; t < threads; ++t, ++used)
             pool.emplace_back([&, t] {

@@ -11,14 +11,14 @@
 namespace midair {
 namespace {
 
-// The valid ranges, as every message states them.
-constexpr const char* v0_range = "a finite number in (0, 1e6] (m/s)";
-constexpr const char* angle_range = "a number in (0, 90] (degrees), or in [-90, 0] with a launch height > 0";
-constexpr const char* g_range = "a finite number in (0, 1e4] (m/s^2)";
-constexpr const char* height_range = "a finite number in [-1e6, 1e6] (m)";
-constexpr const char* wind_range = "a finite number in [-1000, 1000] (m/s)";
-constexpr const char* k_range = "a finite number >= 0 (s^2/m^2)";
-constexpr const char* step_range = "a number in (0, 1] (s)";
+// The valid ranges, as every message states them (midair/launch.hpp).
+constexpr const char* v0_range = domain::v0;
+constexpr const char* angle_range = domain::angle;
+constexpr const char* g_range = domain::g;
+constexpr const char* height_range = domain::height;
+constexpr const char* wind_range = domain::wind;
+constexpr const char* k_range = domain::k;
+constexpr const char* step_range = domain::step;
 
 /// A relation between inputs (two drag specifications, a missing partner): one line, the
 /// names spelled by the front end. `text` holds {0}, {1}, ... for the names.
@@ -134,7 +134,7 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
                  fmt::format("{}/{}/{}: only used with {}, {} and {}, or a physical {} preset", r.name("altitude"), r.name("temperature"),
                              r.name("pressure"), r.name("mass"), r.name("diameter"), r.name("cd"), r.name("ball")));
     auto g_checked = [&] {  // physical drag divides by g: name g before k
-        if (!(l.g > 0 && l.g <= 1e4)) r.out_of_range("g", in.g ? *in.g : format_value(l.g), g_range);
+        if (!(l.g >= min_gravity && l.g <= 1e4)) r.out_of_range("g", in.g ? *in.g : format_value(l.g), g_range);
     };
     auto rho_of = [&] {
         if (air) return air->density;
@@ -244,6 +244,13 @@ invalid_input Throw::explain(const invalid_input& e) const {
                                                                                               : input.ball;
             value = typed(src);
             range = fmt::format("such that k = {} s^2/m^2 is {}", e.value(), e.valid_range());
+            if (drag.source == DragProvenance::Source::physical) {
+                name = r.name("mass") + "/" + r.name("diameter") + "/" + r.name("cd");
+                value = fmt::format("{}/{}/{}", *input.mass, *input.diameter, *input.cd);
+                range = fmt::format("values that give k = rho c_d (pi d^2/4) / (2 m g) {} (here k = {})", e.valid_range(), e.value());
+            } else if (drag.source == DragProvenance::Source::vterm) {
+                range = fmt::format("a speed that gives k = 1/V_term^2 {} (here k = {})", e.valid_range(), e.value());
+            }
         }
     } else if (p == "height") {
         if (height_parameter == "height") {

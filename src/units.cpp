@@ -168,4 +168,10 @@ std::string format_significant(double v, int digits) {
     return fmt::format("{:.{}g}", v, digits);
 }
 
+std::string format_in_width(double v, int width, int digits) {
+    std::string s = format_significant(v, digits);
+    while (int(s.size()) > width && digits > 1) s = format_significant(v, --digits);
+    return s;
+}
+
 }  // namespace midair

@@ -75,11 +75,11 @@ nlohmann::json json_run(const std::string& args) {
 
 TEST(Cli, OutOfDomain) {
     expect_usage_error("solve --v0 -5 --angle 45 --k 0.001", "--v0", "-5");
-    expect_usage_error("solve --v0 0 --angle 45 --k 0.001", "--v0", "(0, 1e6]");
-    expect_usage_error("solve --v0 55 --angle 0 --k 0.001", "--angle", "(0, 90]");
+    expect_usage_error("solve --v0 0 --angle 45 --k 0.001", "--v0", "[1e-6, 1e6]");
+    expect_usage_error("solve --v0 55 --angle 0 --k 0.001", "--angle", "[1e-10, 90]");
     expect_usage_error("solve --v0 55 --angle 95 --k 0.001", "--angle", "95");
     expect_usage_error("solve " + ok + "--k -0.1", "--k", ">= 0");
-    expect_usage_error("solve " + ok + "--k 0.001 --g 0", "--g", "(0, 1e4]");
+    expect_usage_error("solve " + ok + "--k 0.001 --g 0", "--g", "[1e-6, 1e4]");
     expect_usage_error("solve " + ok + "--vterm 0", "--vterm", "> 0");
     expect_usage_error("solve " + ok + "--mass 0.1 --diameter -1 --cd 0.5", "--diameter", "> 0");
     expect_usage_error("solve " + ok + "--k 1e6", "--k", "k v0^2 <= 1e+08");
@@ -329,7 +329,7 @@ TEST(Cli, Fit) {
     expect_usage_error("fit --data " + write("num.csv", "x,y\n1,2\n2,oops\n"), "--data", "oops");
     expect_usage_error("fit --data " + write("neg.csv", "x,y\n-1,2\n2,3\n3,3\n4,2\n"), "x = -1", ">= 0");
     expect_usage_error("fit --data " + dir + "/good.csv --format xml", "--format", "xml");
-    expect_usage_error("fit --data " + dir + "/good.csv --g -1", "--g", "(0, 1e4]");
+    expect_usage_error("fit --data " + dir + "/good.csv --g -1", "--g", "[1e-6, 1e4]");
     expect_usage_error("fit --data " + dir + "/good.csv --g abc", "--g", "abc");
     RunResult line = run("fit --data " + write("line.csv", "x,y\n1,1\n2,2\n3,3\n4,4\n5,5\n") + " --format json");
     EXPECT_EQ(line.status, 1);
@@ -469,7 +469,7 @@ TEST(Cli, FigureDataAgreeWithModels) {
         EXPECT_NEAR(f7[0][i][0], o.range, 1e-8 * o.range);
         EXPECT_NEAR(f7[0][i][1], o.angle, 1e-8 * o.angle);
     }
-    expect_usage_error("plot trajectory --v0 -1 --angle 45 --ball baseball -o x.svg", "--v0", "(0, 1e6]");
+    expect_usage_error("plot trajectory --v0 -1 --angle 45 --ball baseball -o x.svg", "--v0", "[1e-6, 1e6]");
     expect_usage_error("plot trajectory --v0 55 --angle 45 --ball baseball -o x.gif", "--output", ".svg");
     expect_usage_error("plot spiral --v0 55 --angle 45 --ball baseball -o x.svg", "kind", "trajectory");
     expect_usage_error("plot trajectory --v0 55 --angle 45 --ball baseball --models exact,magic -o x.svg", "--models", "magic");

@@ -14,9 +14,9 @@ struct FitOptions_ {
 };
 
 std::string run_fit(const FitOptions_& o) {
-    constexpr const char* g_range = "a finite number in (0, 1e4] (m/s^2)";
+    constexpr const char* g_range = domain::g;
     const double g = parse_quantity(o.g, Dimension::acceleration, UnitSystem::si, "g", g_range);
-    if (!(g > 0 && g <= 1e4)) throw UsageError{input_message("--g", o.g, g_range)};
+    if (!(g >= min_gravity && g <= 1e4)) throw UsageError{input_message("--g", o.g, g_range)};
     ReadOptions ro;
     ro.track = o.track;
     const MeasuredPoints m = read_points_file(o.data, ro);
@@ -39,6 +39,7 @@ std::string run_fit(const FitOptions_& o) {
         if (f.height) j["height"] = ej(*f.height);
         j["vterm"] = f.k.value > 0 ? json(1 / std::sqrt(f.k.value)) : json(nullptr);
         j["g"] = g;
+        j["k_at_bound"] = f.k_at_bound;
         j["residual_rms"] = f.residual_rms;
         j["iterations"] = f.iterations;
         j["residuals"] = f.residuals;
@@ -59,7 +60,8 @@ std::string run_fit(const FitOptions_& o) {
     if (f.k.value > 0) out += fmt::format("  {:<14}{:>16.8g}                 m/s\n", "V_term", 1 / std::sqrt(f.k.value));
     out += fmt::format("  {:<14}{:>16.3g}                 m\n\n", "residual RMS", f.residual_rms);
     out += "+- is one standard deviation from the Jacobian: s^2 (J^T J)^-1, s^2 = RSS / (residuals - parameters)\n";
-    if (f.k.value < 0) out += "note: k < 0 is no physical drag; the data are consistent with no drag if |k| is within a few sigma of 0\n";
+    if (f.k_at_bound)
+        out += "note: k is at its bound 0: the data show no measurable drag (the unconstrained optimum lay at k < 0; +- is its spread)\n";
     return out;
 }
 
@@ -84,31 +86,34 @@ std::string run_air(ThrowInput in, const std::string& units, const std::string& 
 std::string run_balls(const std::optional<std::string>& rho_text, const std::string& g_text, const std::string& units, const std::string& format) {
     const UnitSystem u = parse_unit_system(units);
     constexpr const char* rho_range = "a finite number > 0 (kg/m^3)";
-    constexpr const char* g_range = "a finite number in (0, 1e4] (m/s^2)";
+    constexpr const char* g_range = domain::g;
     const double rho = rho_text ? parse_quantity(*rho_text, Dimension::density, u, "rho", rho_range) : standard_air_density;
     const double g = parse_quantity(g_text, Dimension::acceleration, u, "g", g_range);
     if (!(rho > 0 && std::isfinite(rho))) throw UsageError{input_message("--rho", *rho_text, rho_range)};
-    if (!(g > 0 && g <= 1e4)) throw UsageError{input_message("--g", g_text, g_range)};
+    if (!(g >= min_gravity && g <= 1e4)) throw UsageError{input_message("--g", g_text, g_range)};
     const bool imp = u == UnitSystem::imperial;
     json arr = json::array();
     std::string txt = imp ? fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12}{:>9}  {}\n", "name", "mass oz", "diam in", "c_d", "k s^2/m^2", "Vt mph", "source")
                           : fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12}{:>9}  {}\n", "name", "mass kg", "diam m", "c_d", "k s^2/m^2", "V_term", "source");
     std::string csv = "name,mass,diameter,cd,k,vterm,source,note\n";
-    // V_term in 6 significant digits at most (any magnitude keeps the column)
-    auto vt = [&](double k) { return format_significant(to_display(1 / std::sqrt(k), Dimension::speed, u), 6); };
+    // every number fits its column at any magnitude (--rho 1e-320 gives k ~ 1e-324):
+    // V_term with two decimals where that fits, else in significant digits
+    auto vt = [&](double k) {
+        const double v = to_display(1 / std::sqrt(k), Dimension::speed, u);
+        const std::string fixed = fmt::format("{:.2f}", v);
+        return fixed.size() <= 8 && v >= 0.01 ? fixed : format_in_width(v, 8, 6);
+    };
     for (const auto& b : ball_presets()) {
         arr.push_back({{"name", b.name}, {"k", b.k}, {"vterm", 1 / std::sqrt(b.k)}, {"source", b.note}, {"paper_preset", true}});
-        txt += fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12.6g}{:>9}  {}\n", b.name, "-", "-", "-", b.k, fmt::format("{:.2f}", to_display(1 / std::sqrt(b.k), Dimension::speed, u)), b.note);
+        txt += fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12}{:>9}  {}\n", b.name, "-", "-", "-", format_in_width(b.k, 11, 6), vt(b.k), b.note);
         csv += fmt::format("{},,,,{},{},{},paper preset\n", b.name, b.k, 1 / std::sqrt(b.k), b.note);
     }
     for (const auto& b : balls()) {
         const double k = b.k(rho, g);
         arr.push_back({{"name", b.name}, {"mass", b.mass}, {"diameter", b.diameter}, {"cd", b.cd}, {"k", k}, {"vterm", 1 / std::sqrt(k)},
                        {"source", b.source}, {"note", b.note}, {"paper_preset", false}});
-        const double v = to_display(1 / std::sqrt(k), Dimension::speed, u);
-        const std::string vts = v < 1e5 && v >= 0.01 ? fmt::format("{:.2f}", v) : vt(k);
-        txt += fmt::format("{:<18}{:>9.4g}{:>10.4g}{:>7.2f}{:>12.6g}{:>9}  {}\n", b.name, imp ? to_display(b.mass, Dimension::mass, u) : b.mass,
-                           imp ? b.diameter / 0.0254 : b.diameter, b.cd, k, vts, b.source);
+        txt += fmt::format("{:<18}{:>9}{:>10}{:>7.2f}{:>12}{:>9}  {}\n", b.name, format_in_width(imp ? to_display(b.mass, Dimension::mass, u) : b.mass, 8, 4),
+                           format_in_width(imp ? b.diameter / 0.0254 : b.diameter, 9, 4), b.cd, format_in_width(k, 11, 6), vt(k), b.source);
         csv += fmt::format("{},{},{},{},{},{},{},{}\n", b.name, b.mass, b.diameter, b.cd, k, 1 / std::sqrt(k), b.source, b.note);
     }
     if (format == "json") return json{{"rho", rho}, {"g", g}, {"balls", arr}}.dump(2) + "\n";

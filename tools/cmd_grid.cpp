@@ -191,12 +191,12 @@ void add_grid_commands(CLI::App& app, Registry& r) {
         r.push_back({sub, [o](Context& ctx) {
                          choice("--format", o->format, {"csv", "json"});
                          SweepSpec spec;
-                         spec.v0 = parse_axis("--v0", o->v0, Dimension::speed, "a finite number in (0, 1e6] (m/s)");
-                         spec.angle = parse_axis("--angle", o->angle, Dimension::angle, "a number in (0, 90] (degrees)");
-                         spec.k = parse_axis("--k", o->k, Dimension::drag, "a finite number >= 0 (s^2/m^2)");
-                         spec.g = parse_quantity(o->g, Dimension::acceleration, UnitSystem::si, "g", "a finite number in (0, 1e4] (m/s^2)");
+                         spec.v0 = parse_axis("--v0", o->v0, Dimension::speed, domain::v0);
+                         spec.angle = parse_axis("--angle", o->angle, Dimension::angle, domain::grid_angle);
+                         spec.k = parse_axis("--k", o->k, Dimension::drag, domain::k);
+                         spec.g = parse_quantity(o->g, Dimension::acceleration, UnitSystem::si, "g", domain::g);
                          spec.model = model_of("--model", o->model);
-                         constexpr const char* step_range = "a number in (0, 1] (s)";
+                         constexpr const char* step_range = domain::step;
                          spec.options.rk4_step = parse_quantity(o->step, Dimension::time, UnitSystem::si, "step", step_range);
                          if (!(spec.options.rk4_step > 0 && spec.options.rk4_step <= 1)) throw UsageError{input_message("--step", o->step, step_range)};
                          const auto threads = parse_count(o->threads, 0, 256, "threads");
@@ -224,12 +224,12 @@ void add_grid_commands(CLI::App& app, Registry& r) {
                     "  midair contour --range 130 --v0 50 --angle 10:80:15\n");
         r.push_back({sub, [o](Context& ctx) {
                          choice("--format", o->format, {"csv", "json"});
-                         constexpr const char* range_text = "a finite number > 0 (m)";
+                         constexpr const char* range_text = domain::range;
                          const double range = parse_quantity(*o->range, Dimension::length, UnitSystem::si, "range", range_text);
                          if (!(range > 0 && std::isfinite(range))) throw UsageError{input_message("--range", *o->range, range_text)};
-                         const auto ax = parse_axis("--angle", o->angles, Dimension::angle, "a number in (0, 90] (degrees)");
+                         const auto ax = parse_axis("--angle", o->angles, Dimension::angle, domain::grid_angle);
                          for (double a : {ax.start, ax.stop})
-                             if (!(a > 0 && a <= 90)) throw UsageError{fmt::format("--angle = {}: angles must be in (0, 90] (degrees)", o->angles)};
+                             if (!(a >= min_angle_deg && a <= 90)) throw UsageError{input_message("--angle", o->angles, domain::grid_angle)};
                          o->launch.input.angle = "45";
                          o->launch.input.k = "0";
                          const Throw t = resolve_launch(o->launch);

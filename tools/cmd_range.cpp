@@ -10,7 +10,7 @@ namespace {
 
 /// --range: a finite length > 0.
 double range_of(const std::optional<std::string>& text, UnitSystem u) {
-    constexpr const char* range = "a finite number > 0 (m)";
+    constexpr const char* range = domain::range;
     if (!text) throw UsageError{"--range is required"};
     const double r = parse_quantity(*text, Dimension::length, u, "range", range);
     if (!(r > 0 && std::isfinite(r))) throw UsageError{input_message("--range", *text, range)};
@@ -98,9 +98,16 @@ std::string run_inverse(Throw t, double range, const std::string& format) {
     j["solved"] = solved;
     j["reachable"] = ok;
     if (!ok) {
-        const std::string why = solved == "v0"  ? "no speed within the domain (v0 <= 1e6 m/s, k v0^2 <= 1e8) reaches it"
-                                : solved == "k" ? "it exceeds the drag-free range at this speed and angle"
-                                                : "it exceeds the maximum range at this speed and drag";
+        std::string why = solved == "v0" ? "no speed within the domain (v0 <= 1e6 m/s, k v0^2 <= 1e8) reaches it"
+                                         : "it exceeds the maximum range at this speed and drag";
+        if (solved == "k") {
+            // beyond the drag-free range, or shorter than the heaviest drag of the domain gives
+            Launch free = t.launch;
+            free.k = 0;
+            const double L0 = solve(free, t.model, t.options).range;
+            why = range > L0 ? fmt::format("it exceeds the drag-free range {:.10g} {} at this speed and angle", len(L0), L)
+                             : fmt::format("it is shorter than the range with the heaviest drag of the domain (k v0^2 = {:g})", max_drag_parameter);
+        }
         j["range"] = len(range);
         throw Failure{fmt::format("--range = {:.10g} {}: unreachable: {}", len(range), L, why), format == "json" ? j.dump(2) + "\n" : ""};
     }

@@ -27,7 +27,7 @@ std::string run_solve(const Throw& t, const std::string& format, bool check, Con
         const auto v = shown(c, i, u);
         const auto& q = characteristic_table[i];
         out += fmt::format("  {:<16}{:<9}{:>14} {}\n", q.name, q.symbol, v ? fmt_num(*v) : "none",
-                           v ? unit_of(i, u) : (t.launch.k == 0 ? "(no drag)" : "(with wind)"));
+                           v ? unit_of(i, u) : (t.launch.k == 0 || t.model == Model::parabolic ? "(no drag)" : "(with wind)"));
     }
     return out;
 }

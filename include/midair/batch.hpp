@@ -31,7 +31,11 @@ struct BatchInput {
 };
 
 /// Outputs, one value per lane (spans of length >= n). asymptote_x is +infinity where
-/// there is no asymptote (k = 0: it is infinitely far), NaN only for invalid lanes.
+/// there is no asymptote (k = 0, or the parabolic model: it is infinitely far), NaN only
+/// for invalid lanes. The scalar API says the same with std::nullopt; the batch API cannot
+/// (its outputs are plain doubles for SIMD stores and numpy), and +infinity is the value
+/// that cannot be mistaken for a result or for an invalid lane. A lane is ok only when all
+/// seven outputs are finite (asymptote_x: or +infinity as above); otherwise invalid_input.
 struct BatchOutput {
     std::span<double> range, apex_x, max_height, flight_time, ascent_time, impact_angle, asymptote_x;
     std::span<LaneStatus> status;

@@ -10,7 +10,8 @@
 // unsupported/Eigen/NonLinearOptimization) with a central-difference Jacobian; the model
 // is integrated by Boost.Odeint's Dormand-Prince 5(4) at tolerance 1e-12 (in t, or in x
 // for x, y data). The start is the drag-free fit (linear least squares of a parabola,
-// Eigen's QR). Uncertainties: the covariance s^2 (J^T J)^-1 with s^2 = RSS / (m - n), m
+// Eigen's QR). k >= 0 is a bound: when the free optimum lies at k < 0 the other
+// parameters are refitted with k = 0 (k_at_bound). Uncertainties: the covariance s^2 (J^T J)^-1 with s^2 = RSS / (m - n), m
 // residuals, n parameters: one standard deviation each, valid for independent errors of
 // equal variance in the data.
 //
@@ -47,11 +48,14 @@ struct Estimate {
 struct FitResult {
     Estimate v0;                    ///< launch speed, m/s
     Estimate angle;                 ///< launch angle, degrees
-    Estimate k;                     ///< drag constant, s^2/m^2 (may come out slightly < 0 for drag-free data)
+    Estimate k;                     ///< drag constant, s^2/m^2 (>= 0; 0 with k_at_bound for drag-free data)
     std::optional<Estimate> height; ///< launch height, m (when fitted)
     double residual_rms = 0;        ///< sqrt(RSS / m), m
     std::vector<double> residuals;  ///< model minus data, m (x then y per point for t, x, y data)
     int points = 0, iterations = 0;
+    /// k is held at its bound 0: the unconstrained optimum lay at k < 0 (data without
+    /// measurable drag); k.sigma is then the one-sided spread of the unconstrained fit.
+    bool k_at_bound = false;
 };
 
 /// Fits to points (t[i], x[i], y[i]); t may be empty for (x, y) data. Throws

@@ -5,10 +5,15 @@
 // returns to y = 0.
 //
 // Domain (checked by validate(); anything else throws midair::invalid_input):
-//   0 < v0 <= 1e6 m/s, 0 < angle_deg <= 90 (or -90 <= angle_deg <= 0 when height > 0:
-//   thrown level or downward from above the landing level), 0 <= k (s^2/m^2), 0 < g <= 1e4 m/s^2,
-//   p = k v0^2 <= 1e8 (dimensionless drag; beyond it a flight is shorter than 1e-8 v0^2/g
-//   and none of the models has been verified there), |height| <= 1e6 m, all finite.
+//   1e-6 <= v0 <= 1e6 m/s, 1e-10 <= angle_deg <= 90 (or -90 <= angle_deg <= 0 when
+//   height > 0: thrown level or downward from above the landing level), 0 <= k (s^2/m^2),
+//   1e-6 <= g <= 1e4 m/s^2, p = k v0^2 <= 1e8 (dimensionless drag; beyond it a flight is
+//   shorter than 1e-8 v0^2/g and none of the models has been verified there),
+//   |height| <= 1e6 m, |wind| <= 1000 m/s, all finite.
+// The lower limits keep every length (~v0^2/g >= 1e-16 m) and time far from underflow: the
+// analytic and exact models were measured finite and right down to v0 = 1e-10 m/s and
+// angles of 1e-14 deg, and fail only far below (v0 = 1e-100: NaN); the limits leave that
+// margin. docs/errors.md has the domain of every input.
 // Angles are in degrees in the API: degrees are what users give, and they let midair
 // compute cos(theta0) near 90 degrees as sin(90 - theta0) without cancellation.
 #pragma once
@@ -37,5 +42,20 @@ void validate(const Launch& launch);
 
 /// Upper limit of the dimensionless drag p = k v0^2 accepted by validate().
 inline constexpr double max_drag_parameter = 1e8;
+/// Lower limits of the speed (m/s), of a positive launch angle (degrees) and of gravity (m/s^2).
+inline constexpr double min_speed = 1e-6, min_angle_deg = 1e-10, min_gravity = 1e-6;
+
+/// The valid ranges as every message states them (one text per input, for every front end).
+namespace domain {
+inline constexpr const char* v0 = "a finite number in [1e-6, 1e6] (m/s)";
+inline constexpr const char* angle = "a number in [1e-10, 90] (degrees), or in [-90, 0] with a launch height > 0";
+inline constexpr const char* grid_angle = "a number in [1e-10, 90] (degrees)";
+inline constexpr const char* k = "a finite number >= 0 (s^2/m^2)";
+inline constexpr const char* g = "a finite number in [1e-6, 1e4] (m/s^2)";
+inline constexpr const char* height = "a finite number in [-1e6, 1e6] (m)";
+inline constexpr const char* wind = "a finite number in [-1000, 1000] (m/s)";
+inline constexpr const char* step = "a number in (0, 1] (s)";
+inline constexpr const char* range = "a finite number > 0 (m)";
+}  // namespace domain
 
 }  // namespace midair

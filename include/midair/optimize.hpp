@@ -32,6 +32,8 @@ struct Optimum {
 };
 
 /// The launch angle in (0, 90) deg that maximizes the range at launch.v0, launch.k.
+/// Throws invalid_input("height") when the landing level lies above even the vertical
+/// throw's apex (no angle reaches it).
 Optimum optimal_angle(const Launch& launch, Model model, const SolveOptions& options = {});
 
 struct AnglesForRange {
@@ -51,7 +53,8 @@ AnglesForRange angles_for_range(double range, const Launch& launch, Model model,
 std::optional<double> speed_for_range(double range, const Launch& launch, Model model, const SolveOptions& options = {});
 
 /// The drag constant k that gives the range at launch.v0, launch.angle_deg; nullopt when
-/// the range exceeds the drag-free range (k = 0) or needs k V0^2 > 1e8.
+/// the range exceeds the drag-free range (k = 0) or needs k V0^2 > 1e8. Throws
+/// invalid_input("model") for the parabolic model (its range does not depend on k).
 std::optional<double> drag_for_range(double range, const Launch& launch, Model model, const SolveOptions& options = {});
 
 }  // namespace midair

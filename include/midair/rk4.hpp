@@ -27,8 +27,15 @@ namespace midair {
 /// instead of returning a meaningless number.
 inline constexpr double rk4_max_rate_step = 0.1;
 
+/// The flight (T / step) and the asymptote's tail (28 / (g sqrt k) seconds to decay to
+/// 1e-12) must each take at most rk4_max_steps steps; otherwise invalid_input naming "step"
+/// with the smallest step that would do. rk4 never returns zeros for a flight it could not
+/// finish. (A flight shorter than one step is fine: RK4 and the Hermite events are exact
+/// on the parabola and the drag's error is set by g k V step.)
+inline constexpr double rk4_max_steps = 1e8;
+
 /// Throws midair::invalid_input for an input outside the domain, a step outside (0, 1] s,
-/// or a step above rk4_max_rate_step / (g k V0).
+/// a step above rk4_max_rate_step / (g k V0), or one that would need more than rk4_max_steps steps.
 Characteristics solve_rk4(const Launch& launch, double step = 1e-3);
 
 /// n >= 2 points equally spaced in time from launch to the rk4 model's impact.

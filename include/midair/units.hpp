@@ -90,4 +90,8 @@ UnitSystem parse_unit_system(std::string_view text, Spelling spelling = Spelling
 /// otherwise ("1.5e-320", not 320 digits); "nan", "inf".
 std::string format_significant(double v, int digits = 7);
 
+/// format_significant with as many of `digits` as fit in `width` characters (at least one
+/// digit: "4.9e-324" needs 8), so that a column of any magnitudes stays a column.
+std::string format_in_width(double v, int width, int digits);
+
 }  // namespace midair
