@@ -56,7 +56,10 @@ if(MIDAIR_SIMD)
   target_sources(midair PRIVATE src/batch_sse2.cpp src/batch_avx2.cpp src/batch_avx512.cpp)
   # -Wno-(maybe-)uninitialized: false positives inside system headers inlined here (GCC 12's
   # avx512fintrin.h _mm512_undefined_pd(), xsimd's scalar __ieee754_rem_pio2 at -O2 -g)
-  set(MIDAIR_SIMD_FLAGS -ffp-contract=off -Wno-uninitialized -Wno-maybe-uninitialized)
+  set(MIDAIR_SIMD_FLAGS -ffp-contract=off -Wno-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND MIDAIR_SIMD_FLAGS -Wno-maybe-uninitialized)  # GCC's own warning; clang has none
+  endif()
   set_source_files_properties(src/batch_sse2.cpp PROPERTIES COMPILE_OPTIONS "-msse2;${MIDAIR_SIMD_FLAGS}")
   set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${MIDAIR_SIMD_FLAGS}")
   set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;${MIDAIR_SIMD_FLAGS}")

@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   cmake ninja-build g++ pkg-config        # build
+  clang libclang-rt-14-dev                # the clang build in CI, libFuzzer targets
   libboost-dev                            # Boost.Math quadrature and roots, Boost.Odeint
   libfmt-dev libcli11-dev nlohmann-json3-dev
   libxsimd-dev                            # SIMD batch path (analytic model)

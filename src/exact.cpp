@@ -257,7 +257,10 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     r.model = Model::exact;
     const double V0 = launch.v0, g = launch.g, k = launch.k;
     const double p = k * V0 * V0;
-    const auto [s0, c0] = detail::sincos_deg(launch.angle_deg);
+    // plain variables, not a structured binding: lambdas below use them (clang 14 refuses
+    // capturing a binding)
+    const auto sc0 = detail::sincos_deg(launch.angle_deg);
+    const double s0 = sc0.s, c0 = sc0.c;
 
     const double h0 = launch.height;
     auto check_drop = [&](double rise) {
