@@ -7,9 +7,9 @@ file(MAKE_DIRECTORY ${MIDAIR_TEST_TMP})
 
 add_executable(midair_tests
   test_analytic_reference.cpp test_exact_reference.cpp test_table1.cpp test_limits.cpp
-  test_validation.cpp test_optimize.cpp test_batch.cpp test_property.cpp test_balls.cpp test_air.cpp test_height.cpp test_fit.cpp)
+  test_validation.cpp test_optimize.cpp test_batch.cpp test_property.cpp test_balls.cpp test_air.cpp test_height.cpp test_fit.cpp test_engine.cpp)
 target_include_directories(midair_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(midair_tests PRIVATE MIDAIR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(midair_tests PRIVATE MIDAIR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" MIDAIR_TEST_TMP="${MIDAIR_TEST_TMP}")
 target_link_libraries(midair_tests PRIVATE midair::midair GTest::gtest_main midair_warnings)
 gtest_discover_tests(midair_tests DISCOVERY_TIMEOUT 60)
 
@@ -26,3 +26,9 @@ set_tests_properties(consumer_find_package PROPERTIES PASS_REGULAR_EXPRESSION "L
 add_test(NAME figures_paper_and_plot
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh $<TARGET_FILE:midair_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figures-work)
 set_tests_properties(figures_paper_and_plot PROPERTIES PASS_REGULAR_EXPRESSION "figures: all checks passed")
+
+# the CLI in process (midair::cli::run): reproducers, output paths, grammar
+add_executable(midair_cli_engine_tests test_cli_engine.cpp)
+target_compile_definitions(midair_cli_engine_tests PRIVATE MIDAIR_TEST_TMP="${MIDAIR_TEST_TMP}")
+target_link_libraries(midair_cli_engine_tests PRIVATE midair_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json midair_warnings)
+gtest_discover_tests(midair_cli_engine_tests DISCOVERY_TIMEOUT 60)

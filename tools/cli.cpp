@@ -13,6 +13,22 @@
 #include "command.hpp"
 
 namespace midair::cli {
+namespace {
+
+/// One line whatever a value held: control characters (a newline in a file name) escaped.
+std::string one_line(const std::string& s) {
+    std::string out;
+    for (unsigned char c : s) {
+        if (c == '\n') out += "\\n";
+        else if (c == '\r') out += "\\r";
+        else if (c == '\t') out += "\\t";
+        else if (c < 0x20 || c == 0x7f) out += fmt::format("\\x{:02x}", c);
+        else out += char(c);
+    }
+    return out;
+}
+
+}  // namespace
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool err_is_terminal) {
     CLI::App app{"midair: projectile flight under gravity and quadratic air drag (R = m g k V^2),\n"
@@ -39,7 +55,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         return false;
     };
     if (!args.empty() && (args[0].empty() || args[0][0] != '-') && !is_command(args[0])) {
-        err << fmt::format("midair: unknown command '{}': must be one of {} (see 'midair --help')\n", args[0], names);
+        err << fmt::format("midair: unknown command '{}': must be one of {} (see 'midair --help')\n", one_line(args[0]), names);
         return 2;
     }
     // CLI11 reads the arguments from the back
@@ -60,7 +76,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             msg = fmt::format("unknown option '{}': midair takes a command first, one of {}", args[0], names);
         for (auto& ch : msg)
             if (ch == '\n') ch = ' ';
-        err << fmt::format("{}: {} (see '{} --help')\n", where, msg, where);
+        err << fmt::format("{}: {} (see '{} --help')\n", where, one_line(msg), where);
         return 2;
     }
 
@@ -80,20 +96,20 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         out << buffer.str();
         return status;
     } catch (const UsageError& e) {
-        err << ctx.name << ": " << e.message << "\n";
+        err << ctx.name << ": " << one_line(e.message) << "\n";
         return 2;
     } catch (const Failure& e) {
         out << e.out;
-        err << ctx.name << ": " << e.message << "\n";
+        err << ctx.name << ": " << one_line(e.message) << "\n";
         return 1;
     } catch (const invalid_input& e) {
         // the library's messages name the input as spelled on the command line
         const std::string what = e.what();
-        err << ctx.name << ": " << (e.complete_message() ? what : input_message(spell(e.parameter(), Spelling::cli), e.value(), e.valid_range()))
+        err << ctx.name << ": " << one_line(e.complete_message() ? what : input_message(spell(e.parameter(), Spelling::cli), e.value(), e.valid_range()))
             << "\n";
         return 2;
     } catch (const std::exception& e) {
-        err << ctx.name << ": internal error: " << e.what() << "\n";
+        err << ctx.name << ": internal error: " << one_line(e.what()) << "\n";
         return 1;
     }
 }

@@ -203,7 +203,17 @@ void add_grid_commands(CLI::App& app, Registry& r) {
                          if (double(spec.size()) > max_sweep_points)
                              throw UsageError{fmt::format("--v0, --angle, --k: the grid has {} points; must be at most {:g} (split it into several sweeps)",
                                                           spec.size(), max_sweep_points)};
-                         return run_sweep(spec, o->format, unsigned(threads), ctx);
+                         try {
+                             return run_sweep(spec, o->format, unsigned(threads), ctx);
+                         } catch (const invalid_input& e) {
+                             // a corner of the grid outside the domain: the axis as typed
+                             const std::string& p = e.parameter();
+                             const std::string* typed = p == "v0" ? &o->v0 : p == "angle" ? &o->angle : p == "k" ? &o->k : p == "g" ? &o->g
+                                                        : p == "step"                           ? &o->step
+                                                                                                : nullptr;
+                             if (!typed) throw;
+                             throw UsageError{fmt::format("--{} = {}: must be {} (the grid's corner {} = {} is not)", p, *typed, e.valid_range(), p, e.value())};
+                         }
                      }});
     }
     {

@@ -1,0 +1,302 @@
+// The engine of every front end: units, a throw as a user states it, validity warnings,
+// the paper's tables and measured points (midair/units.hpp, throw.hpp, warnings.hpp,
+// paper.hpp, measured.hpp). References: unit definitions (exact by statute), closed forms
+// of k, the paper's printed errors, ISA tables.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "midair/midair.hpp"
+
+namespace {
+
+using namespace midair;
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+/// the message of the invalid_input that f throws ("" if none)
+template <class F>
+std::string error_of(F f) {
+    try {
+        f();
+    } catch (const invalid_input& e) {
+        return e.what();
+    }
+    return "";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// ---------------------------------------------------------------- units
+TEST(Units, SuffixesConvertByTheirDefinitions) {
+    // international mile, foot, pound (1959), knot (1852 m/h): exact factors; 2 ulp for the
+    // product's rounding
+    auto q = [](const char* t, Dimension d) { return parse_quantity(t, d, UnitSystem::si, "x", "any"); };
+    EXPECT_NEAR(q("90mph", Dimension::speed), 90 * 1609.344 / 3600, 2 * eps * 40);
+    EXPECT_NEAR(q("90 mph", Dimension::speed), 90 * 1609.344 / 3600, 2 * eps * 40);
+    EXPECT_NEAR(q("36 km/h", Dimension::speed), 10, 2 * eps * 10);
+    EXPECT_NEAR(q("10 kn", Dimension::speed), 18520.0 / 3600, 2 * eps * 5);
+    EXPECT_NEAR(q("3ft", Dimension::length), 0.9144, 2 * eps);
+    EXPECT_NEAR(q("2.9in", Dimension::length), 2.9 * 0.0254, 2 * eps);
+    EXPECT_NEAR(q("5.125oz", Dimension::mass), 5.125 * 0.45359237 / 16, 2 * eps);
+    EXPECT_NEAR(q("86F", Dimension::temperature), 30, 16 * eps * 30);
+    EXPECT_NEAR(q("300K", Dimension::temperature), 300 - 273.15, 16 * eps * 30);
+    EXPECT_NEAR(q("1013.25hPa", Dimension::pressure), 101325, 2 * eps * 101325);
+    EXPECT_EQ(q("50%", Dimension::percent), 50);
+    EXPECT_EQ(q(" 45 ", Dimension::angle), 45);  // spaces around any value
+    EXPECT_EQ(q("+45", Dimension::angle), 45);
+    EXPECT_NEAR(q("0.0765 lb/ft^3", Dimension::density), 0.0765 * 0.45359237 / (0.3048 * 0.3048 * 0.3048), 4 * eps);
+}
+
+TEST(Units, ImperialReadsBareValuesInItsUnits) {
+    auto q = [](const char* t, Dimension d) { return parse_quantity(t, d, UnitSystem::imperial, "x", "any"); };
+    EXPECT_NEAR(q("90", Dimension::speed), 40.2336, 2 * eps * 40);
+    EXPECT_NEAR(q("10", Dimension::length), 3.048, 2 * eps * 3);
+    EXPECT_NEAR(q("40 m/s", Dimension::speed), 40, 0);   // an explicit suffix wins
+    EXPECT_EQ(q("45", Dimension::angle), 45);            // angles stay degrees
+    EXPECT_NEAR(to_display(40.2336, Dimension::speed, UnitSystem::imperial), 90, 2 * eps * 90);
+    EXPECT_STREQ(unit_name(Dimension::length, UnitSystem::imperial), "ft");
+}
+
+TEST(Units, BadTextNamesTheInputAsSpelled) {
+    auto err = [](const char* t, Dimension d, Spelling s) {
+        return error_of([&] { parse_quantity(t, d, UnitSystem::si, "landing_height", "a finite number", s); });
+    };
+    EXPECT_EQ(err("", Dimension::length, Spelling::cli), "--landing-height = '': empty; must be a finite number");
+    EXPECT_EQ(err("abc", Dimension::length, Spelling::python), "landing_height = 'abc': not a number; must be a finite number");
+    EXPECT_TRUE(contains(err("3 furlong", Dimension::length, Spelling::cli), "unknown unit 'furlong'; use one of m, km, cm, mm, ft, in, yd"));
+    EXPECT_TRUE(contains(err("30deg", Dimension::angle, Spelling::cli), "not a number"));
+    EXPECT_TRUE(contains(err("1e999", Dimension::length, Spelling::cli), "beyond the range of a double"));
+    EXPECT_EQ(parse_count("101", 2, 1000000, "points"), 101);
+    EXPECT_TRUE(contains(error_of([] { parse_count("2.5", 2, 10, "points"); }), "--points = 2.5: must be a whole number in [2, 10]"));
+}
+
+TEST(Units, ColumnsStayColumnsAtAnyMagnitude) {
+    for (double v : {4.9e-324, 1e-300, 0.000625, 1.0, 123456.789, 1e300, -2.5e-10})
+        EXPECT_LE(format_in_width(v, 8, 6).size(), 8u) << v;
+    EXPECT_EQ(format_significant(0.000625, 6), "0.000625");
+    EXPECT_EQ(format_significant(std::numeric_limits<double>::quiet_NaN()), "nan");
+}
+
+// ---------------------------------------------------------------- a throw
+ThrowInput basic(const char* v0 = "55", const char* angle = "45") {
+    ThrowInput in;
+    in.v0 = v0;
+    in.angle = angle;
+    return in;
+}
+
+TEST(Throw, EachWayOfGivingDragGivesItsClosedForm) {
+    ThrowInput in = basic();
+    in.k = "0.000625";
+    EXPECT_EQ(resolve(in).launch.k, 0.000625);
+    in = basic();
+    in.vterm = "40";
+    EXPECT_EQ(resolve(in).launch.k, 1.0 / 1600);
+    EXPECT_EQ(resolve(in).drag.parameter, "vterm");
+    in = basic();
+    in.ball = "tennis";  // the paper's printed k
+    EXPECT_EQ(resolve(in).launch.k, 0.002);
+    in = basic();
+    in.mass = "0.145";
+    in.diameter = "0.0737";
+    in.cd = "0.35";
+    in.rho = "1.2";
+    const double S = std::numbers::pi * 0.0737 * 0.0737 / 4;
+    EXPECT_NEAR(resolve(in).launch.k, 1.2 * 0.35 * S / (2 * 0.145 * 9.81), 4 * eps * 6e-4);
+    EXPECT_EQ(*resolve(in).drag.diameter, 0.0737);
+    // a physical preset at the air of an altitude: k scales with the ISA density
+    in = basic();
+    in.ball = "baseball-mlb";
+    in.altitude = "1600";
+    const Throw t = resolve(in);
+    EXPECT_NEAR(t.launch.k / find_sports_ball("baseball-mlb")->k(standard_air_density, 9.81), t.drag.rho / standard_air_density, 4 * eps);
+    EXPECT_NEAR(t.drag.rho, 1.0476, 0.0005);  // ISA table at 1600 m: 277.75 K, 83523 Pa, 1.0476 kg/m^3
+}
+
+TEST(Throw, HeightsUnitsAndModel) {
+    ThrowInput in = basic("90", "30");
+    in.k = "0.001";
+    in.height = "10";
+    in.landing_height = "4";
+    in.units = UnitSystem::imperial;
+    in.model = "exact";
+    in.step = "0.0005";
+    const Throw t = resolve(in);
+    EXPECT_NEAR(t.launch.v0, 40.2336, 2 * eps * 40);
+    EXPECT_NEAR(t.launch.height, 6 * 0.3048, 4 * eps * 2);  // 10 ft - 4 ft above the landing level
+    EXPECT_EQ(t.height_parameter, "height minus landing_height");
+    EXPECT_EQ(t.model, Model::exact);
+    EXPECT_EQ(t.options.rk4_step, 0.0005);
+    in = basic();
+    in.k = "0";
+    in.humidity = "50%";  // humidity without a ball is refused, with its partner missing named
+    EXPECT_TRUE(contains(error_of([&] { resolve(in); }), "--temperature is missing"));
+}
+
+TEST(Throw, ErrorsNameTheInputAndTheValueAsTyped) {
+    auto err = [](ThrowInput in, ThrowRules r = {}) { return error_of([&] { resolve(in, r); }); };
+    ThrowInput in = basic("-3");
+    in.k = "0.001";
+    EXPECT_EQ(err(in), "--v0 = -3: must be a finite number in [1e-6, 1e6] (m/s)");
+    in.spelling = Spelling::python;
+    EXPECT_EQ(err(in), "v0 = -3: must be a finite number in [1e-6, 1e6] (m/s)");
+    in = basic();
+    in.k = "0.001";
+    in.vterm = "30";
+    EXPECT_EQ(err(in), "--k and --vterm: give one drag specification, not two");
+    in = basic();
+    EXPECT_TRUE(contains(err(in), "missing drag"));
+    EXPECT_EQ(err(in, {true, true, false}), "");  // where the caller solves for it
+    in = basic();
+    in.ball = "quaffle";
+    EXPECT_TRUE(contains(err(in), "--ball = 'quaffle': unknown ball; must be one of baseball, tennis, shuttlecock, baseball-mlb"));
+    // a value converted from imperial is echoed as typed, not in SI
+    in = basic("55", "45");
+    in.k = "0.001";
+    in.height = "10";
+    in.units = UnitSystem::imperial;
+    in.model = "analytic";
+    Throw t = resolve(in);  // valid in the domain; the analytic model refuses a height
+    EXPECT_TRUE(contains(error_of([&] {
+                             try {
+                                 solve(t.launch, t.model);
+                             } catch (const invalid_input& e) {
+                                 throw t.explain(e);
+                             }
+                         }),
+                         "--height = 10:"));
+    // a terminal speed whose k overflows: named as --vterm with its value
+    in = basic();
+    in.vterm = "1e-320";
+    EXPECT_TRUE(contains(err(in), "--vterm = 1e-320: must be a speed that gives k = 1/V_term^2 a finite number"));
+    in = basic("");
+    in.k = "1";
+    EXPECT_TRUE(contains(err(in), "--v0 = '': empty"));
+}
+
+TEST(Throw, DescribesTheExactModelsMethod) {
+    EXPECT_EQ(describe(Model::analytic), "analytic: Chudinov's formulas (4)-(8)");
+    EXPECT_TRUE(contains(describe(Model::exact, {20, -10, 0.002, 9.81, 30}), "Dormand-Prince"));
+    EXPECT_EQ(describe(Model::exact, {20, 10, 0.002, 9.81}), describe(Model::exact));
+}
+
+// ---------------------------------------------------------------- warnings
+TEST(Warnings, ReynoldsNumberAgainstTheISAViscosity) {
+    ThrowInput in = basic("80", "45");
+    in.ball = "shuttlecock-bwf";
+    const auto w = validity_warnings(resolve(in), false);
+    ASSERT_FALSE(w.empty());
+    EXPECT_EQ(w[0].code, Warning::Code::reynolds_launch);
+    // ISA sea level: nu = 1.4607e-5 m^2/s (ICAO table), Re = V d / nu; 0.2 % for the table
+    EXPECT_NEAR(w[0].value / (80 * 0.066 / 1.4607e-5), 1, 2e-3);
+    EXPECT_EQ(w[0].limit_low, 1e3);
+    EXPECT_EQ(w[0].limit_high, 2e5);
+}
+
+TEST(Warnings, CheckFlagsWhatThePaperPrintsAsOverOnePercent) {
+    // Table 1, shuttlecock at 45 deg: printed errors L 0.2, x_a -0.7, H -0.5, T 1.8, theta_d
+    // -2.3, t_a -0.5, x_as 0 (%): exactly T and theta_d exceed 1 %
+    ThrowInput in = basic("80", "45");
+    in.ball = "shuttlecock";
+    std::vector<std::string> flagged;
+    for (const auto& w : validity_warnings(resolve(in), true)) {
+        EXPECT_EQ(w.code, Warning::Code::formulas_off);
+        flagged.push_back(w.quantity);
+    }
+    EXPECT_EQ(flagged, (std::vector<std::string>{"flight_time", "impact_angle"}));
+    in.height = "3";
+    in.model = "exact";
+    const auto w = validity_warnings(resolve(in), true);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0].code, Warning::Code::check_unavailable);
+}
+
+// ---------------------------------------------------------------- the paper
+TEST(Paper, Table1ComparisonAsTheNoteFindsIt) {
+    const auto cells = paper::table1_comparison();
+    ASSERT_EQ(cells.size(), 63u);
+    int off = 0;
+    for (const auto& c : cells) off += c.numeric_off;
+    EXPECT_EQ(off, 6);  // shared/notes/formulas.md, section 5: 6 of 63 beyond rounding
+    // the analytic values as printed, within one unit of the last printed digit (two cells
+    // are printed truncated)
+    EXPECT_LE(paper::table1_worst_analytic_vs_printed(cells), 1.0);
+    EXPECT_EQ(paper::nomogram_points(Model::analytic).size(), 56u);
+    const auto t2 = paper::table2_comparison();
+    ASSERT_EQ(t2.size(), 3u);
+    for (const auto& r : t2) {  // Table 2's analytic row as printed (one decimal)
+        EXPECT_NEAR(r.analytic.angle, r.printed.analytic_angle, 0.05) << r.printed.ball;
+        EXPECT_NEAR(r.analytic.range, r.printed.analytic_range, 0.05) << r.printed.ball;
+    }
+}
+
+TEST(Paper, FiguresHoldTheirCurves) {
+    const auto figs = paper::figures();
+    ASSERT_EQ(figs.size(), 7u);
+    EXPECT_EQ(figs[0].name, "fig2");
+    EXPECT_EQ(figs[0].panels.size(), 2u);
+    EXPECT_EQ(figs[0].panels[0].curves.size(), 6u);  // 3 angles x (exact, formulas)
+    ASSERT_TRUE(figs[4].panels[0].vlines.size() == 1);  // fig6's asymptote, formula (7)
+    EXPECT_EQ(figs[4].panels[0].vlines[0].first, *solve_analytic({80, 45, 0.022, 9.81}).asymptote_x);
+}
+
+// ---------------------------------------------------------------- measured points
+TEST(Measured, CsvInAnyColumnOrder) {
+    auto m = read_points("# a comment\ny,t,x\n1.5,0.1,2\n2.5,0.2,4\n", "mem");
+    EXPECT_EQ(m.format, "csv");
+    EXPECT_EQ(m.t, (std::vector<double>{0.1, 0.2}));
+    EXPECT_EQ(m.x, (std::vector<double>{2, 4}));
+    EXPECT_EQ(m.y, (std::vector<double>{1.5, 2.5}));
+    EXPECT_TRUE(contains(error_of([] { read_points("t,x,y\n1,2\n", "f.csv"); }), "--data = 'f.csv': line 2 has 2 values, the header 3"));
+    EXPECT_TRUE(contains(error_of([] { read_points("t,x,y\n1,2,abc\n", "f.csv"); }), "line 2, column y: 'abc' is not a number"));
+}
+
+// Files as Tracker (Open Source Physics) exports them: a track-name line, a tab-separated
+// header, numbers in 1.2E0 form, empty cells for frames that were not marked.
+TEST(Measured, TrackerSingleTrack) {
+    const std::string text = "mass A\nt\tx\ty\tv\n0.0E0\t0.0E0\t0.0E0\t\n3.3E-2\t5.1E-1\t4.2E-1\t1.2E1\n6.7E-2\t\t\t\n1.0E-1\t1.52E0\t1.19E0\t1.1E1\n";
+    auto m = read_points(text, "throw.txt");
+    EXPECT_EQ(m.format, "tracker");
+    EXPECT_EQ(m.track, "mass A");
+    EXPECT_EQ(m.t, (std::vector<double>{0, 0.033, 0.1}));
+    EXPECT_EQ(m.x, (std::vector<double>{0, 0.51, 1.52}));
+    EXPECT_EQ(m.y, (std::vector<double>{0, 0.42, 1.19}));
+    EXPECT_EQ(m.skipped, 1);
+}
+
+TEST(Measured, TrackerMultiTrackByName) {
+    const std::string text =
+        "#multi:\nmass A\t\t\tmass B\t\t\n"
+        "t\tx\ty\tt\tx\ty\n"
+        "0.0E0\t0.0E0\t0.0E0\t0.0E0\t1.0E0\t2.0E0\n"
+        "1.0E-1\t1.0E0\t5.0E-1\t1.0E-1\t1.5E0\t2.5E0\n";
+    EXPECT_TRUE(contains(error_of([&] { read_points(text, "two.txt"); }), "2 tracks ('mass A', 'mass B'): choose one"));
+    ReadOptions o;
+    o.track = "mass B";
+    auto m = read_points(text, "two.txt", o);
+    EXPECT_EQ(m.tracks, (std::vector<std::string>{"mass A", "mass B"}));
+    EXPECT_EQ(m.x, (std::vector<double>{1.0, 1.5}));
+    EXPECT_EQ(m.y, (std::vector<double>{2.0, 2.5}));
+    o.track = "mass C";
+    EXPECT_TRUE(contains(error_of([&] { read_points(text, "two.txt", o); }), "no track 'mass C'; the file has 'mass A', 'mass B'"));
+}
+
+TEST(Measured, BinaryAndHugeFilesAreRefused) {
+    EXPECT_TRUE(contains(error_of([] { read_points(std::string("t,x,y\n\0\n", 8), "z"); }), "binary"));
+    EXPECT_TRUE(contains(error_of([] { read_points_file("/dev/zero"); }), "binary"));
+    EXPECT_TRUE(contains(error_of([] { read_points_file("/nonexistent/points.csv"); }), "cannot be read"));
+    const std::string big = std::string(MIDAIR_TEST_TMP) + "/big.csv";
+    {
+        std::ofstream f(big);
+        f << "t,x,y\n";
+        const std::string line = "0.1,0.2,0.3\n";
+        for (std::size_t n = 0; n * line.size() <= max_points_file_bytes; ++n) f << line;
+    }
+    EXPECT_TRUE(contains(error_of([&] { read_points_file(big); }), "larger than 16 MiB"));
+    std::remove(big.c_str());
+}
+
+}  // namespace
