@@ -10,6 +10,7 @@ option(MIDAIR_BUILD_TOOLS "Build the midair command-line tool" ${MIDAIR_TOP_LEVE
 option(MIDAIR_BUILD_TESTS "Build the tests" ${MIDAIR_TOP_LEVEL})
 option(MIDAIR_WERROR "Treat compiler warnings as errors" ON)
 option(MIDAIR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MIDAIR_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers): tests/fuzz" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -24,6 +25,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # fit: Levenberg-Marquardt, least s
 # Warnings for midair's own targets (never -ffast-math: it breaks NaN handling).
 add_library(midair_warnings INTERFACE)
 target_compile_options(midair_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${MIDAIR_WERROR}>:-Werror>)
+if(MIDAIR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MIDAIR_FUZZ needs clang (libFuzzer): CXX=clang++")
+  endif()
+  target_compile_options(midair_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  target_link_options(midair_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 if(MIDAIR_SANITIZE)
   target_compile_options(midair_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(midair_warnings INTERFACE -fsanitize=address,undefined)
@@ -81,6 +89,9 @@ endif()
 if(MIDAIR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MIDAIR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # install + export: find_package(midair CONFIG) gives midair::midair

@@ -255,7 +255,8 @@ void analytic_lanes(const double* v0, const double* deg, const double* k, double
         B V = B::load_unaligned(v0 + i), D = B::load_unaligned(deg + i), K = B::load_unaligned(k + i);
         // the domain of validate() (launch.hpp), height 0 and no wind; NaN fails every test
         const auto ok = V >= B(min_speed) && V <= B(1e6) && D >= B(min_angle_deg) && D <= B(90.0) && K >= B(0.0) && xsimd::isfinite(K) &&
-                        K * V * V <= B(max_drag_parameter) && B(g) >= B(min_gravity) && B(g) <= B(1e4);
+                        K * V * V <= B(max_drag_parameter) && (K == B(0.0) || K * V * V >= B(min_drag_parameter)) && B(g) >= B(min_gravity) &&
+                        B(g) <= B(1e4);
         V = xsimd::select(ok, V, B(1.0));
         D = xsimd::select(ok, D, B(45.0));
         K = xsimd::select(ok, K, B(0.0));

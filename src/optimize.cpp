@@ -241,7 +241,12 @@ std::optional<double> drag_for_range(double range, const Launch& launch, Model m
     if (f0 == 0) return 0.0;
     // k is solved in log space: ranges span decades of k
     double kmax = max_drag_parameter / (launch.v0 * launch.v0);
-    if (m == Model::rk4) kmax = std::min(kmax, rk4_max_rate_step / (launch.g * launch.v0 * o.rk4_step) * (1 - 1e-12));
+    if (m == Model::rk4) {
+        // rk4's stability (midair/rk4.hpp): g k max(v0, 1/sqrt(k)) step <= limit, i.e. both
+        // g k v0 step and g sqrt(k) step within it (wind adds to the speed: none here)
+        const double gh = launch.g * o.rk4_step;
+        kmax = std::min({kmax, rk4_max_rate_step / (gh * (launch.v0 + std::fabs(launch.wind))), std::pow(rk4_max_rate_step / gh, 2)}) * (1 - 1e-12);
+    }
     double fhi = f(kmax);
     if (fhi > 0) return std::nullopt;  // even the heaviest drag of the domain falls short
     if (fhi == 0) return kmax;

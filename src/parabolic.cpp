@@ -33,7 +33,9 @@ Characteristics solve_parabolic(const Launch& launch) {
         throw invalid_input("height", format_value(launch.height),
                             fmt::format("above {:.10g} m: the landing level must lie below the apex", -rise));
     const double vd = std::sqrt(vy * vy + 2 * g * launch.height);
-    r.flight_time = (vy + vd) / g;
+    // (vy + vd) / g cancels for a downward throw (vy < 0, vd ~ |vy| when the height is small):
+    // there the same root as 2 h0 / (vd - vy), a sum of two positive terms
+    r.flight_time = vy >= 0 ? (vy + vd) / g : 2 * launch.height / (vd - vy);
     r.range = vx * r.flight_time;
     r.max_height = rise + launch.height;
     r.impact_angle = -std::atan2(vd, vx) * (180 / std::numbers::pi);

@@ -84,10 +84,15 @@ constexpr double rad2deg = 180 / std::numbers::pi;
 Characteristics solve_rk4(const Launch& launch, double h) {
     validate(launch);
     check_step(h);
-    const double rate = launch.g * launch.k * (launch.v0 + std::fabs(launch.wind));  // air-relative speed bound
+    // the drag's rate g k V at the largest air-relative speed of the flight: the speed tends
+    // to V_term = 1/sqrt(k) from either side, so it stays below max(v0, V_term) + |wind| (a
+    // slow throw from a height speeds up to V_term: v0 alone underestimated it by 1e6 and
+    // rk4 went unstable, landing at +90 degrees)
+    const double vmax = launch.k > 0 ? std::max(launch.v0, 1 / std::sqrt(launch.k)) : launch.v0;
+    const double rate = launch.g * launch.k * (vmax + std::fabs(launch.wind));
     if (h * rate > rk4_max_rate_step)
         throw invalid_input("step", format_value(h),
-                            fmt::format("at most {:.6g} s for this launch (g k v0 step <= {}; rk4 is unstable beyond)",
+                            fmt::format("at most {:.6g} s for this launch (g k V step <= {} with V = max(v0, V_term) + |wind|; rk4 is unstable beyond)",
                                         rk4_max_rate_step / rate, rk4_max_rate_step));
     // The step must resolve the flight in at most rk4_max_steps steps (beyond, the loop would
     // stop before the impact): checked against the exact model's flight time (a few

@@ -102,8 +102,9 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
         // the library takes the launch height above the landing level: heights in the
         // output are measured from the landing level (max_height is the apex above it)
         const double land = r.quantity(*in.landing_height, Dimension::length, "landing_height", height_range);
-        if (!(std::fabs(land) <= 1e6)) r.out_of_range("landing_height", *in.landing_height, height_range);
-        if (in.height && !(std::fabs(l.height) <= 1e6)) r.out_of_range("height", *in.height, height_range);
+        auto in_range = [](double h) { return std::fabs(h) <= 1e6 && (h == 0 || std::fabs(h) >= min_height); };
+        if (!in_range(land)) r.out_of_range("landing_height", *in.landing_height, height_range);
+        if (in.height && !in_range(l.height)) r.out_of_range("height", *in.height, height_range);
         l.height -= land;
         t.height_parameter = in.height ? "height minus landing_height" : "landing_height";
     }

@@ -65,7 +65,8 @@ const std::vector<double> v0s{nan_, -inf, -1, 0, tiny, 1e-300, below(min_speed),
 const std::vector<double> angles{nan_, -90.5, -90, -45, below(0.0), 0, tiny, below(min_angle_deg), min_angle_deg, 1e-6, 45, 89.999, 90, above(90.0)};
 const std::vector<double> gs{nan_, 0, tiny, below(min_gravity), min_gravity, 1.62, 9.81, 1e4, above(1e4), inf};
 // k given through p = k v0^2 (the dimensionless drag), at the limits
-const std::vector<double> ps{nan_, -1, below(0.0), 0, tiny, 1e-300, 1e-15, 1, max_drag_parameter, above(max_drag_parameter), inf};
+const std::vector<double> ps{nan_, -1, below(0.0), 0, tiny, 1e-300, below(min_drag_parameter), min_drag_parameter, 1e-15, 1, max_drag_parameter,
+                             above(max_drag_parameter), inf};
 
 TEST(Domain, EveryInputsBoundaryEveryModel) {
     const Launch base{55, 45, 0.001, 9.81};
@@ -92,7 +93,7 @@ TEST(Domain, EveryInputsBoundaryEveryModel) {
             l.k = p / (l.v0 * l.v0);
             finite_or_refused(l, m);
         }
-        for (double h : {nan_, -1e6, -10.0, -1e-300, 0.0, tiny, 1e-300, 1e6, above(1e6)}) {
+        for (double h : {nan_, -1e6, -10.0, -min_height, -below(min_height), -1e-300, 0.0, tiny, 1e-300, below(min_height), min_height, 1e6, above(1e6)}) {
             // rk4 from 1e6 m falls ~3e4 s at terminal speed: 3e7 steps, 18 s; a valid run,
             // too slow for this walk (the other models cover the value)
             if (m == Model::rk4 && h == 1e6) continue;
@@ -115,7 +116,8 @@ TEST(Domain, CornersTogether) {
         for (double v : {min_speed, 1.0, 1e6})
             for (double g : {min_gravity, 9.81, 1e4})
                 for (double a : {min_angle_deg, 1e-3, 45.0, 89.9999, 90.0})
-                    for (double p : {0.0, 1e-300, 1e-8, 1.0, 1e4, max_drag_parameter}) {
+                    // a hair inside: k = p / v0^2 times v0^2 rounds by an ulp either way
+                    for (double p : {0.0, 2 * min_drag_parameter, 1e-8, 1.0, 1e4, max_drag_parameter * (1 - 1e-15)}) {
                         const Launch l{v, a, p / (v * v), g};
                         EXPECT_TRUE(finite_or_refused(l, m) || !(l.k >= 0 && std::isfinite(l.k)))
                             << "a corner inside the domain was refused: " << to_string(m) << " v0=" << v << " g=" << g << " angle=" << a << " p=" << p;
@@ -130,7 +132,7 @@ TEST(Domain, BatchAgreesWithScalarOnWhatIsRefused) {
     std::vector<double> g_of;
     for (double v : v0s)
         for (double a : angles)
-            for (double p : {0.0, 1e-15, 1.0, max_drag_parameter, above(max_drag_parameter)}) {
+            for (double p : {0.0, below(min_drag_parameter), min_drag_parameter, 1e-15, 1.0, max_drag_parameter, above(max_drag_parameter)}) {
                 v0.push_back(v);
                 ang.push_back(a);
                 k.push_back(std::isfinite(v) && v > 0 ? p / (v * v) : 0.001);

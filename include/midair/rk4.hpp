@@ -23,8 +23,9 @@ namespace midair {
 
 /// Fixed-step RK4 is stable for the drag's rate 2 g k V only while the rate times the step
 /// stays below 2.78, and accurate only well below that: solve_rk4 rejects launches with
-/// g k V0 step > rk4_max_rate_step (midair::invalid_input naming "step" and its limit)
-/// instead of returning a meaningless number.
+/// g k V step > rk4_max_rate_step, V = max(V0, V_term) + |wind| the largest air-relative
+/// speed of the flight (midair::invalid_input naming "step" and its limit) instead of
+/// returning a meaningless number.
 inline constexpr double rk4_max_rate_step = 0.1;
 
 /// The flight (T / step) and the asymptote's tail (28 / (g sqrt k) seconds to decay to
