@@ -233,7 +233,13 @@ Characteristics exact_cartesian(const Launch& l) {
             return r;
         }
     }
-    throw invalid_input("v0", format_value(l.v0), "a launch whose flight ends within 1e7 integration steps");
+    // stiff: the drag's rate g k V over a long flight (a slow fall from high up at terminal
+    // speed) holds the explicit steps to ~3 / (g k V); g k h0 measures it for a fall
+    const bool fall = l.height > 0;
+    throw invalid_input(fall ? "height" : "v0", format_value(fall ? l.height : l.v0),
+                        fmt::format("a flight the exact model integrates within 1e7 Dormand-Prince steps: this one is stiff (g k |h0| = {:.3g}, "
+                                    "the drag's rate times the flight time); lower the height or the drag",
+                                    l.g * l.k * std::fabs(l.height)));
 }
 
 }  // namespace

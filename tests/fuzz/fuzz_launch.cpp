@@ -40,6 +40,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     double f[6] = {55, 45, 0.001, 9.81, 0, 0};
     std::memcpy(f, data, std::min(size, sizeof f));
     const Launch l{f[0], f[1], f[2], f[3], f[4], f[5]};
+    // a stiff fall (g k h0 large: a slow drop from high up at terminal speed) takes the
+    // exact model up to its 1e7-step limit before it refuses: seconds under ASan, so such
+    // inputs are left to the unit tests
+    if (!(std::fabs(l.g * l.k * l.height) < 1e4)) return 0;
     for (Model m : {Model::analytic, Model::exact, Model::parabolic}) check(l, m);
     // rk4 costs up to 1e8 steps on valid input: only where the flight is short
     try {
