@@ -14,6 +14,7 @@ packages=(
   libeigen3-dev                           # fit: Levenberg-Marquardt (unsupported/Eigen), least squares
   libgtest-dev libbenchmark-dev           # tests, benchmarks
   python3 python3-mpmath                  # scripts/gen_reference.py (reference data), figure tests
+  python3-jsonschema                      # the JSON contracts test (docs/schema)
   gnuplot-nox                             # figures (midair plot, midair paper --figures)
 )
 missing=()

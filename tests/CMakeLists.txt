@@ -32,3 +32,12 @@ add_executable(midair_cli_engine_tests test_cli_engine.cpp)
 target_compile_definitions(midair_cli_engine_tests PRIVATE MIDAIR_TEST_TMP="${MIDAIR_TEST_TMP}")
 target_link_libraries(midair_cli_engine_tests PRIVATE midair_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json midair_warnings)
 gtest_discover_tests(midair_cli_engine_tests DISCOVERY_TIMEOUT 60)
+
+# every command shown in README.md and docs/*.md, run and compared (scripts/docs_examples.py
+# --update regenerates the blocks)
+add_test(NAME docs_examples COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs_examples.py --midair $<TARGET_FILE:midair_cli>)
+set_tests_properties(docs_examples PROPERTIES PASS_REGULAR_EXPRESSION "docs_examples: [0-9]+ commands, 0 mismatches")
+
+# every command's JSON output against its schema in docs/schema (python3-jsonschema)
+add_test(NAME json_contracts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/json_contracts.py $<TARGET_FILE:midair_cli>)
+set_tests_properties(json_contracts PROPERTIES PASS_REGULAR_EXPRESSION "json_contracts: [0-9]+ outputs, 0 invalid")

@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""JSON contracts: every command's --format json output validates against docs/schema/.
+
+Runs each command (argument vectors, no shell) on launches that exercise its branches:
+every model, imperial units, a height, wind, warnings, the unreachable (exit status 1)
+forms of angles and inverse, a fit that cannot converge. Usage: json_contracts.py MIDAIR
+"""
+import json
+import os
+import subprocess
+import sys
+
+import jsonschema
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CASES = {
+    "solve": [["--v0", "55", "--angle", "45", "--ball", "baseball"], ["--v0", "80", "--angle", "45", "--k", "0.022", "--model", "exact"],
+              ["--v0", "90mph", "--angle", "30", "--ball", "baseball-mlb", "--height", "3", "--wind", "-5", "--model", "exact", "--units", "imperial"],
+              ["--v0", "55", "--angle", "45", "--k", "0", "--model", "parabolic"], ["--v0", "30", "--angle", "40", "--vterm", "22", "--model", "rk4"],
+              ["--v0", "80", "--angle", "70", "--ball", "shuttlecock", "--check"]],
+    "compare": [["--v0", "80", "--angle", "45", "--ball", "shuttlecock"], ["--v0", "55", "--angle", "20", "--k", "0.000625", "--units", "imperial"]],
+    "trajectory": [["--v0", "55", "--angle", "45", "--ball", "baseball", "--points", "5"], ["--v0", "55", "--angle", "45", "--ball", "baseball", "--curve", "t"],
+                   ["--v0", "55", "--angle", "45", "--ball", "baseball", "--model", "exact", "--points", "4"],
+                   ["--v0", "20", "--angle", "-10", "--height", "30", "--k", "0.002", "--model", "rk4", "--points", "3"]],
+    "optimal": [["--v0", "55", "--ball", "baseball"], ["--v0", "70", "--ball", "tennis", "--model", "exact", "--height", "2"]],
+    "angles": [["--range", "60", "--v0", "70", "--ball", "tennis"], ["--range", "200", "--v0", "70", "--ball", "tennis"]],
+    "inverse": [["--range", "100", "--v0", "60", "--angle", "30", "--model", "exact"], ["--range", "100", "--angle", "30", "--k", "0.002"],
+                ["--range", "60", "--v0", "70", "--ball", "tennis"], ["--range", "1000", "--v0", "60", "--angle", "30"]],
+    "sweep": [["--v0", "50", "--angle", "20:70:3", "--k", "0:1e-2:2"]],
+    "contour": [["--range", "130", "--v0", "50", "--angle", "10:80:8"]],
+    "nomogram": [[]],
+    "paper": [[]],
+    "fit": [["--data", "docs/examples/throw.csv"], ["--data", "docs/examples/throw.csv", "--fit-height"], ["--data", "tests/data/line.csv"]],
+    "air": [["--altitude", "1200"], ["--temperature", "30", "--pressure", "87520", "--humidity", "40"]],
+    "balls": [[], ["--rho", "1.0"]],
+}
+
+
+def main():
+    midair = os.path.abspath(sys.argv[1])
+    checked = failed = 0
+    for command, cases in CASES.items():
+        schema = json.load(open(os.path.join(ROOT, "docs", "schema", f"{command}.schema.json")))
+        jsonschema.Draft202012Validator.check_schema(schema)
+        validator = jsonschema.Draft202012Validator(schema)
+        for args in cases:
+            p = subprocess.run([midair, command] + args + ["--format", "json"], cwd=ROOT, capture_output=True, stdin=subprocess.DEVNULL)
+            checked += 1
+            what = " ".join([command] + args)
+            if p.returncode not in (0, 1) or not p.stdout:
+                failed += 1
+                print(f"FAIL {what}: exit status {p.returncode}, stderr {p.stderr.decode().strip()}")
+                continue
+            errors = sorted(validator.iter_errors(json.loads(p.stdout)), key=lambda e: e.path)
+            for e in errors[:5]:
+                print(f"FAIL {what}: {'/'.join(map(str, e.path))}: {e.message[:200]}")
+            failed += bool(errors)
+    print(f"json_contracts: {checked} outputs, {failed} invalid")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
