@@ -80,7 +80,9 @@ target_include_directories(midair PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(midair PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)
 target_compile_features(midair PUBLIC cxx_std_20)
-target_link_libraries(midair PUBLIC Threads::Threads PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:midair_warnings>)
+# fmt header-only and only in the build: no public header uses it, so the installed package
+# asks nothing of its users but Threads (a static library would export even a private fmt::fmt)
+target_link_libraries(midair PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:midair_warnings>)
 set_target_properties(midair PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(MIDAIR_BUILD_TOOLS)

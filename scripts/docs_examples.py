@@ -4,7 +4,7 @@
 A fenced block whose lines start with "$ midair ..." holds commands and, after each, the
 output it shows: stdout, then stderr. The command runs with an argument vector (no shell;
 "midair" is the binary given, "> /dev/null" drops stdout) from the repository root. A line
-"..." in the shown output skips any lines. Numbers compare to their printed digits (half a
+"..." in the shown output skips any lines; "..." within a line stands for any text. Numbers compare to their printed digits (half a
 unit of the last digit shown, plus 1e-12 relative for last-bit differences between SIMD
 instruction sets and rounding noise, of the largest number on the line); all other text
 must be equal, runs of spaces counting as one; trailing blank lines are ignored.
@@ -47,6 +47,8 @@ def line_matches(shown, actual):
     s, a = " ".join(shown.split()), " ".join(actual.split())
     if s == a:
         return True
+    if "..." in s:  # an abridged line: '...' stands for any text
+        return re.fullmatch(".*".join(re.escape(part) for part in s.split("...")), a) is not None
     st, at = NUMBER.split(s), NUMBER.split(a)
     sn, an = NUMBER.findall(s), NUMBER.findall(a)
     if st != at or len(sn) != len(an):
