@@ -71,12 +71,14 @@ std::vector<TwoAnglesComparison> figure4_comparison() {
     return out;
 }
 
-std::vector<NomogramPoint> nomogram_points(Model m) {
+std::vector<NomogramPoint> nomogram_points(Model m, const std::function<void(std::size_t, std::size_t)>& progress) {
     std::vector<NomogramPoint> pts;
+    const std::size_t total = nomogram_multipliers.size() * nomogram_speeds.size();
     for (std::size_t li = 0; li < nomogram_multipliers.size(); ++li)
         for (double v : nomogram_speeds) {
             const double k = nomogram_multipliers[li] * nomogram_k0;
             pts.push_back({int(li), nomogram_multipliers[li], k, v, optimal_angle({v, 45, k, 9.81}, m)});
+            if (progress) progress(pts.size(), total);
         }
     return pts;
 }

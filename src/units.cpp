@@ -23,6 +23,7 @@ constexpr std::array<Unit, 1> time{{{"s", 1, 0}}};
 constexpr std::array<Unit, 1> drag{{{"s^2/m^2", 1, 0}}};
 constexpr std::array<Unit, 1> acceleration{{{"m/s^2", 1, 0}}};
 constexpr std::array<Unit, 2> density{{{"kg/m^3", 1, 0}, {"lb/ft^3", 16.01846337396014, 0}}};
+constexpr std::array<Unit, 2> viscosity{{{"m^2/s", 1, 0}, {"ft^2/s", 0.3048 * 0.3048, 0}}};
 
 std::string_view trim(std::string_view t) {
     while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
@@ -59,6 +60,7 @@ std::span<const Unit> units_of(Dimension d) {
         case Dimension::drag: return drag;
         case Dimension::acceleration: return acceleration;
         case Dimension::density: return density;
+        case Dimension::viscosity: return viscosity;
         case Dimension::none: break;
     }
     return {};
@@ -79,6 +81,7 @@ const char* default_unit(Dimension d, UnitSystem s) {
         case Dimension::temperature: return "F";
         case Dimension::pressure: return "inHg";
         case Dimension::density: return "lb/ft^3";
+        case Dimension::viscosity: return "ft^2/s";
         default: return nullptr;
     }
 }
@@ -120,19 +123,24 @@ long long parse_count(std::string_view text, long long lo, long long hi, std::st
 }
 
 double to_display(double si, Dimension d, UnitSystem s) {
-    if (s != UnitSystem::imperial) return si;
-    switch (d) {
-        case Dimension::speed: return si / 0.44704;
-        case Dimension::length: return si / 0.3048;
-        case Dimension::mass: return si / 0.028349523125;
-        case Dimension::temperature: return si * 9 / 5 + 32;
-        case Dimension::pressure: return si / 3386.389;
-        case Dimension::density: return si / 16.01846337396014;
-        default: return si;
-    }
+    // the system's unit from the one suffix table (SI's own: unchanged)
+    if (const char* u = default_unit(d, s)) return from_si(si, d, u);
+    return si;
 }
 
-double velocity_to_display(double si, UnitSystem s) { return s == UnitSystem::imperial ? si / 0.3048 : si; }
+double to_si(double value, Dimension d, std::string_view unit) {
+    for (const auto& u : units_of(d))
+        if (u.name == unit) return u.factor * value + u.offset;
+    throw invalid_input("unit", std::string(unit), "a unit of the dimension: " + unit_list(d));
+}
+
+double from_si(double si, Dimension d, std::string_view unit) {
+    for (const auto& u : units_of(d))
+        if (u.name == unit) return (si - u.offset) / u.factor;
+    throw invalid_input("unit", std::string(unit), "a unit of the dimension: " + unit_list(d));
+}
+
+double velocity_to_display(double si, UnitSystem s) { return s == UnitSystem::imperial ? from_si(si, Dimension::speed, "ft/s") : si; }
 
 const char* unit_name(Dimension d, UnitSystem s) {
     const bool imp = s == UnitSystem::imperial;
@@ -148,6 +156,7 @@ const char* unit_name(Dimension d, UnitSystem s) {
         case Dimension::drag: return "s^2/m^2";
         case Dimension::acceleration: return "m/s^2";
         case Dimension::density: return imp ? "lb/ft^3" : "kg/m^3";
+        case Dimension::viscosity: return imp ? "ft^2/s" : "m^2/s";
         case Dimension::none: break;
     }
     return "";

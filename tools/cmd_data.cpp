@@ -76,8 +76,10 @@ std::string run_air(ThrowInput in, const std::string& units, const std::string& 
     if (in.units == UnitSystem::imperial)
         return fmt::format("  density              {:.6g} lb/ft^3 ({:.6g} kg/m^3)\n  kinematic viscosity  {:.6g} ft^2/s\n"
                            "  temperature          {:.2f} F\n  pressure             {:.4f} inHg\n",
-                           air->density / 16.01846337396014, air->density, air->kinematic_viscosity / (0.3048 * 0.3048),
-                           to_display(air->temperature - 273.15, Dimension::temperature, in.units), to_display(air->pressure, Dimension::pressure, in.units));
+                           to_display(air->density, Dimension::density, in.units), air->density,
+                           to_display(air->kinematic_viscosity, Dimension::viscosity, in.units),
+                           from_si(to_si(air->temperature, Dimension::temperature, "K"), Dimension::temperature, "F"),
+                           to_display(air->pressure, Dimension::pressure, in.units));
     return fmt::format("  density              {:.6g} kg/m^3\n  kinematic viscosity  {:.6g} m^2/s\n"
                        "  temperature          {:.2f} K\n  pressure             {:.1f} Pa\n",
                        air->density, air->kinematic_viscosity, air->temperature, air->pressure);
@@ -113,7 +115,7 @@ std::string run_balls(const std::optional<std::string>& rho_text, const std::str
         arr.push_back({{"name", b.name}, {"mass", b.mass}, {"diameter", b.diameter}, {"cd", b.cd}, {"k", k}, {"vterm", 1 / std::sqrt(k)},
                        {"source", b.source}, {"note", b.note}, {"paper_preset", false}});
         txt += fmt::format("{:<18}{:>9}{:>10}{:>7.2f}{:>12}{:>9}  {}\n", b.name, format_in_width(imp ? to_display(b.mass, Dimension::mass, u) : b.mass, 8, 4),
-                           format_in_width(imp ? b.diameter / 0.0254 : b.diameter, 9, 4), b.cd, format_in_width(k, 11, 6), vt(k), b.source);
+                           format_in_width(imp ? from_si(b.diameter, Dimension::length, "in") : b.diameter, 9, 4), b.cd, format_in_width(k, 11, 6), vt(k), b.source);
         csv += fmt::format("{},{},{},{},{},{},{},{}\n", b.name, b.mass, b.diameter, b.cd, k, 1 / std::sqrt(k), b.source, b.note);
     }
     if (format == "json") return json{{"rho", rho}, {"g", g}, {"balls", arr}}.dump(2) + "\n";

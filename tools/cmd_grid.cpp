@@ -102,7 +102,8 @@ int run_sweep(const SweepSpec& spec, const std::string& format, unsigned threads
     return 0;
 }
 
-std::string run_contour(const Throw& t, double range, const Axis& angles, const std::string& format) {
+std::string run_contour(const Throw& t, double range, const Axis& angles, const std::string& format, Context& ctx) {
+    Progress progress(ctx, "contour", std::size_t(angles.count));
     std::vector<std::vector<json>> rows;
     std::string csv = "angle,k,vterm\n";
     int unreachable = 0;
@@ -110,6 +111,7 @@ std::string run_contour(const Throw& t, double range, const Axis& angles, const 
         Launch l = t.launch;
         l.angle_deg = angles.at(i);
         const auto k = drag_for_range(range, l, t.model, t.options);
+        progress.step(std::size_t(i + 1));
         if (!k) {
             ++unreachable;
             rows.push_back({l.angle_deg, nullptr, nullptr});
@@ -127,9 +129,13 @@ std::string run_contour(const Throw& t, double range, const Axis& angles, const 
     return csv;
 }
 
-std::string run_nomogram(Model m, const std::string& format) {
+std::string run_nomogram(Model m, const std::string& format, Context& ctx) {
     using namespace paper;
-    const auto pts = nomogram_points(m);
+    std::vector<NomogramPoint> pts;
+    {
+        Progress progress(ctx, "nomogram", nomogram_multipliers.size() * nomogram_speeds.size());
+        pts = nomogram_points(m, [&](std::size_t done, std::size_t) { progress.step(done); });
+    }
     const auto& A = nomogram_point_a;
     const auto a_an = optimal_angle({A.v0, 45, A.k, 9.81}, Model::analytic), a_ex = optimal_angle({A.v0, 45, A.k, 9.81}, Model::exact);
     if (format == "json") {
@@ -243,7 +249,7 @@ void add_grid_commands(CLI::App& app, Registry& r) {
                          o->launch.input.angle = "45";
                          o->launch.input.k = "0";
                          const Throw t = resolve_launch(o->launch);
-                         ctx.out << explained(t, [&] { return run_contour(t, range, ax, o->format); });
+                         ctx.out << explained(t, [&] { return run_contour(t, range, ax, o->format, ctx); });
                          return 0;
                      }});
     }
@@ -256,7 +262,7 @@ void add_grid_commands(CLI::App& app, Registry& r) {
         sub->footer("Examples:\n  midair nomogram\n  midair nomogram --model exact --format csv\n");
         r.push_back({sub, [model, format](Context& ctx) {
                          choice("--format", *format, {"text", "csv", "json"});
-                         ctx.out << run_nomogram(model_of("--model", *model), *format);
+                         ctx.out << run_nomogram(model_of("--model", *model), *format, ctx);
                          return 0;
                      }});
     }

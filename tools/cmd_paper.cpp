@@ -149,9 +149,9 @@ std::string run_plot(PlotOptions& o) {
     const auto ext = std::filesystem::path(o.out).extension().string();
     if (ext != ".svg" && ext != ".png" && ext != ".pdf") throw UsageError{fmt::format("--output = '{}': must end in .svg, .png or .pdf", o.out)};
     std::vector<Model> models;
-    for (const auto& name : split_list("--models", o.models)) {
+    for (const auto& name : split_list("--model/--models", o.models)) {
         auto m = parse_model(name);
-        if (!m) throw UsageError{fmt::format("--models = '{}': unknown model '{}'; must be among exact, analytic, parabolic, rk4", o.models, name)};
+        if (!m) throw UsageError{fmt::format("--model/--models = '{}': unknown model '{}'; must be among exact, analytic, parabolic, rk4", o.models, name)};
         models.push_back(*m);
     }
     const bool ra = o.kind == "range-angle";
@@ -250,7 +250,8 @@ void add_paper_commands(CLI::App& app, Registry& r) {
         sub->remove_option(sub->get_option("--units"));
         sub->add_option("--v0", o->v0s, "launch speed(s), m/s, comma-separated")->type_name("V0[,V0...]")->required();
         sub->add_option("--angle", o->angles, "launch angle(s), degrees, comma-separated (not for range-angle)")->type_name("DEG[,DEG...]");
-        sub->add_option("--models", o->models, "comma-separated models: exact, analytic, parabolic, rk4 (default exact,analytic)")->type_name("MODEL[,MODEL...]");
+        sub->add_option("--model,--models", o->models, "model(s), comma-separated: exact, analytic, parabolic, rk4 (default exact,analytic)")
+            ->type_name("MODEL[,MODEL...]");
         sub->add_option("-o,--output", o->out, "output file: .svg, .png or .pdf (script .gp and data .dat beside it; the folder must exist)")
             ->type_name("PATH")
             ->required();

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
 namespace midair::cli {
 
 CLI::Option* add_text(CLI::App* app, const std::string& flags, std::optional<std::string>& to, const std::string& type,
@@ -75,6 +77,25 @@ Model model_of(const std::string& option, const std::string& name) {
     auto m = parse_model(name);
     if (!m) throw UsageError{fmt::format("{} = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", option, name)};
     return *m;
+}
+
+namespace {
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+Progress::Progress(Context& ctx, std::string what, std::size_t total) : ctx_(ctx), what_(std::move(what)), total_(total), start_(now()) {}
+
+Progress::~Progress() {
+    if (shown_) ctx_.err << "\n";
+}
+
+void Progress::step(std::size_t done) {
+    const double el = now() - start_;
+    if (!ctx_.err_is_terminal || el < 1.0) return;
+    const int pct = int(100.0 * double(done) / double(std::max<std::size_t>(total_, 1)));
+    ctx_.err << fmt::format("\r{} [{:<25}] {:3}% {}/{}, {:.1f} s", what_, std::string(pct / 4, '#'), pct, done, total_, el);
+    ctx_.err.flush();
+    shown_ = true;
 }
 
 json units_json(UnitSystem u) {

@@ -96,6 +96,22 @@ auto explained(const Throw& t, F&& f) -> decltype(f()) {
 /// A model name (--model) by the library's parser.
 Model model_of(const std::string& option, const std::string& name);
 
+/// A progress bar on stderr for a long loop, shown only when stderr is a terminal and the
+/// loop has run for a second: "nomogram [#####     ] 20/56 points, 3.1 s".
+class Progress {
+public:
+    Progress(Context& ctx, std::string what, std::size_t total);
+    ~Progress();
+    void step(std::size_t done);
+
+private:
+    Context& ctx_;
+    std::string what_;
+    std::size_t total_;
+    double start_;
+    bool shown_ = false;
+};
+
 // ---------------------------------------------------------------- output
 /// The "units" member of JSON output.
 json units_json(UnitSystem u);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -134,8 +135,9 @@ struct NomogramPoint {
     double multiplier = 0, k = 0, v0 = 0;
     Optimum optimum;
 };
-/// 7 x 8 points, line by line, speeds ascending (g = 9.81).
-std::vector<NomogramPoint> nomogram_points(Model m);
+/// 7 x 8 points, line by line, speeds ascending (g = 9.81); progress(done, total) after
+/// each point, for a front end's progress bar (the rk4 model takes seconds).
+std::vector<NomogramPoint> nomogram_points(Model m, const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// Section 4's single-number checks: the shuttlecock at 45 deg (formulas H = 7.2 m,
 /// L = 12.5 m as printed, truncated; without drag 163.1 m, 652.4 m, 11.533 s), and the same

@@ -34,6 +34,7 @@ enum class Dimension {
     drag,         ///< s^2/m^2 (the paper's k)
     acceleration, ///< m/s^2 (g)
     density,      ///< kg/m^3 lb/ft^3
+    viscosity,    ///< kinematic, m^2/s ft^2/s
 };
 
 enum class UnitSystem { si, imperial };
@@ -76,6 +77,11 @@ long long parse_count(std::string_view text, long long lo, long long hi, std::st
 
 /// SI value in the system's unit for output (lengths ft, speeds mph with imperial).
 double to_display(double si, Dimension d, UnitSystem s);
+/// An SI value in a named unit of its dimension ("in" for a diameter, "oz" for a mass);
+/// throws invalid_input("unit") for a unit the dimension does not have.
+double from_si(double si, Dimension d, std::string_view unit);
+/// A value in a named unit to SI (to_si(300, temperature, "K") = 26.85 deg C).
+double to_si(double value, Dimension d, std::string_view unit);
 /// Velocity components (trajectory vx, vy): ft/s with imperial.
 double velocity_to_display(double si, UnitSystem s);
 /// The unit of output: "m", "ft", "mph", "s", "deg", ...
