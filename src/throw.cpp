@@ -20,10 +20,9 @@ constexpr const char* wind_range = domain::wind;
 constexpr const char* k_range = domain::k;
 constexpr const char* step_range = domain::step;
 
-/// A relation between inputs (two drag specifications, a missing partner): one line, the
-/// names spelled by the front end. `text` holds {0}, {1}, ... for the names.
-[[noreturn]] void relation(const ThrowInput& in, std::string parameter, std::string value, const std::string& message) {
-    (void)in;
+/// An error about a relation between inputs (two drag specifications, a missing partner)
+/// or a choice: a complete line, the names already spelled by the front end's Spelling.
+[[noreturn]] void relation(std::string parameter, std::string value, const std::string& message) {
     throw invalid_input(std::move(parameter), std::move(value), "", message);
 }
 
@@ -61,7 +60,7 @@ std::optional<Air> resolve_air(const ThrowInput& in) {
     const Reader r{in};
     const bool weather = in.temperature || in.pressure || in.humidity;
     if (in.altitude && weather)
-        relation(in, "altitude", *in.altitude,
+        relation("altitude", *in.altitude,
                  fmt::format("{} and {}/{}/{}: give the air one way, not two", r.name("altitude"), r.name("temperature"), r.name("pressure"),
                              r.name("humidity")));
     auto checked = [&](const char* canonical, const std::string& text, Dimension d, const char* range, double lo, double hi) {
@@ -73,7 +72,7 @@ std::optional<Air> resolve_air(const ThrowInput& in) {
     if (!weather) return std::nullopt;
     if (!in.temperature || !in.pressure) {
         const char* missing = !in.temperature ? "temperature" : "pressure";
-        relation(in, missing, "", fmt::format("{} is missing: {} and {} go together", r.name(missing), r.name("temperature"), r.name("pressure")));
+        relation(missing, "", fmt::format("{} is missing: {} and {} go together", r.name(missing), r.name("temperature"), r.name("pressure")));
     }
     const double rh = in.humidity ? checked("humidity", *in.humidity, Dimension::percent, "a number in [0, 100] (%)", 0, 100) : 0;
     const double tc = checked("temperature", *in.temperature, Dimension::temperature, "a number in [-50, 60] (deg C)", -50, 60);
@@ -87,7 +86,7 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
     t.input = in;
     Launch& l = t.launch;
     auto required = [&](const ThrowInput::Text& v, const char* canonical) {
-        if (!v) relation(in, canonical, "", fmt::format("{} is required", r.name(canonical)));
+        if (!v) relation(canonical, "", fmt::format("{} is required", r.name(canonical)));
     };
     if (rules.need_v0) required(in.v0, "v0");
     if (rules.need_angle) required(in.angle, "angle");
@@ -117,21 +116,21 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
     if (in.ball) given.push_back(r.name("ball"));
     const bool physical = in.mass || in.diameter || in.cd;
     if (physical) given.push_back(fmt::format("{}/{}/{}", r.name("mass"), r.name("diameter"), r.name("cd")));
-    if (given.size() > 1) relation(in, "k", "", fmt::format("{} and {}: give one drag specification, not two", given[0], given[1]));
+    if (given.size() > 1) relation("k", "", fmt::format("{} and {}: give one drag specification, not two", given[0], given[1]));
     if (given.empty() && rules.need_drag)
-        relation(in, "k", "",
+        relation("k", "",
                  fmt::format("missing drag: give one of {} K, {} VT, {} NAME, or {} M {} D {} CD", r.name("k"), r.name("vterm"), r.name("ball"),
                              r.name("mass"), r.name("diameter"), r.name("cd")));
     t.drag_given = !given.empty();
     if (in.rho && !physical && !in.ball)
-        relation(in, "rho", *in.rho,
+        relation("rho", *in.rho,
                  fmt::format("{} = {}: only used with {}, {} and {}, or a physical {} preset", r.name("rho"), *in.rho, r.name("mass"),
                              r.name("diameter"), r.name("cd"), r.name("ball")));
     const auto air = resolve_air(in);
     if (air && in.rho)
-        relation(in, "rho", *in.rho, fmt::format("{} = {} and the air options: give the air density one way, not two", r.name("rho"), *in.rho));
+        relation("rho", *in.rho, fmt::format("{} = {} and the air options: give the air density one way, not two", r.name("rho"), *in.rho));
     if (air && !physical && (!in.ball || find_ball(*in.ball)))
-        relation(in, "altitude", "",
+        relation("altitude", "",
                  fmt::format("{}/{}/{}: only used with {}, {} and {}, or a physical {} preset", r.name("altitude"), r.name("temperature"),
                              r.name("pressure"), r.name("mass"), r.name("diameter"), r.name("cd"), r.name("ball")));
     auto g_checked = [&] {  // physical drag divides by g: name g before k
@@ -168,7 +167,7 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
         d.parameter = "ball";
         if (auto b = find_ball(*in.ball)) {
             if (in.rho)
-                relation(in, "rho", *in.rho,
+                relation("rho", *in.rho,
                          fmt::format("{} = {}: the paper's presets have a fixed k; use a physical preset (midair balls)", r.name("rho"), *in.rho));
             l.k = b->k;
             d.source = DragProvenance::Source::paper_ball;
@@ -183,13 +182,13 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
             d.kinematic_viscosity = viscosity(rho);
             d.note = fmt::format("{}: m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", sb->name, sb->mass, sb->diameter, sb->cd, rho);
         } else {
-            relation(in, "ball", *in.ball,
+            relation("ball", *in.ball,
                      fmt::format("{} = '{}': unknown ball; must be one of {} (midair balls lists them)", r.name("ball"), *in.ball, ball_names()));
         }
     } else {
         for (auto [name, val] : {std::pair{"mass", &in.mass}, {"diameter", &in.diameter}, {"cd", &in.cd}})
             if (!*val)
-                relation(in, name, "",
+                relation(name, "",
                          fmt::format("{} is missing: {}, {} and {} go together", r.name(name), r.name("mass"), r.name("diameter"), r.name("cd")));
         const double rho = rho_of();
         auto positive = [&](const char* canonical, const std::string& text, Dimension dim, const char* range) {
@@ -213,7 +212,7 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
     if (in.model) {
         auto m = parse_model(*in.model);
         if (!m)
-            relation(in, "model", *in.model,
+            relation("model", *in.model,
                      fmt::format("{} = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", r.name("model"), *in.model));
         t.model = *m;
     }
