@@ -229,8 +229,9 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
 }
 
 invalid_input Throw::explain(const invalid_input& e) const {
-    const Reader r{input};
     // an error that already names the input the user's way passes unchanged
+    if (e.complete_message()) return e;
+    const Reader r{input};
     const std::string& p = e.parameter();
     auto typed = [&](const ThrowInput::Text& text) { return text ? *text : e.value(); };
     std::string name, value = e.value(), range = e.valid_range();
