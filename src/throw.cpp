@@ -18,7 +18,6 @@ constexpr const char* g_range = domain::g;
 constexpr const char* height_range = domain::height;
 constexpr const char* wind_range = domain::wind;
 constexpr const char* k_range = domain::k;
-constexpr const char* step_range = domain::step;
 
 /// An error about a relation between inputs (two drag specifications, a missing partner)
 /// or a choice: a complete line, the names already spelled by the front end's Spelling.
@@ -39,6 +38,32 @@ struct Reader {
 };
 
 }  // namespace
+
+double read_input(std::string_view canonical, const std::string& text, UnitSystem units, Spelling spelling) {
+    ThrowInput in;
+    in.units = units;
+    in.spelling = spelling;
+    const Reader r{in};
+    struct Rule {
+        std::string_view name;
+        Dimension dimension;
+        const char* range;
+        bool (*ok)(double);
+    };
+    static constexpr Rule rules[] = {
+        {"range", Dimension::length, domain::range, [](double v) { return v > 0 && std::isfinite(v); }},
+        {"g", Dimension::acceleration, domain::g, [](double v) { return v >= min_gravity && v <= 1e4; }},
+        {"rho", Dimension::density, "a finite number > 0 (kg/m^3)", [](double v) { return v > 0 && std::isfinite(v); }},
+        {"step", Dimension::time, domain::step, [](double v) { return v > 0 && v <= 1; }},
+    };
+    for (const auto& rule : rules)
+        if (rule.name == canonical) {
+            const double v = r.quantity(text, rule.dimension, canonical, rule.range);
+            if (!rule.ok(v)) r.out_of_range(canonical, text, rule.range);
+            return v;
+        }
+    throw invalid_input(std::string(canonical), text, "range, g, rho or step (read_input)");
+}
 
 std::string describe(Model m) {
     switch (m) {
@@ -138,11 +163,7 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
     };
     auto rho_of = [&] {
         if (air) return air->density;
-        if (!in.rho) return standard_air_density;
-        const char* range = "a finite number > 0 (kg/m^3)";
-        double rho = r.quantity(*in.rho, Dimension::density, "rho", range);
-        if (!(rho > 0 && std::isfinite(rho))) r.out_of_range("rho", *in.rho, range);
-        return rho;
+        return in.rho ? read_input("rho", *in.rho, in.units, in.spelling) : standard_air_density;
     };
     auto viscosity = [&](double rho) {
         // dry sea-level air scaled to the density when only rho is given
@@ -216,10 +237,7 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
                      fmt::format("{} = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", r.name("model"), *in.model));
         t.model = *m;
     }
-    if (in.step) {
-        t.options.rk4_step = r.quantity(*in.step, Dimension::time, "step", step_range);
-        if (!(t.options.rk4_step > 0 && t.options.rk4_step <= 1)) r.out_of_range("step", *in.step, step_range);
-    }
+    if (in.step) t.options.rk4_step = read_input("step", *in.step, in.units, in.spelling);
     try {
         validate(l);
     } catch (const invalid_input& e) {

@@ -14,9 +14,7 @@ struct FitOptions_ {
 };
 
 std::string run_fit(const FitOptions_& o) {
-    constexpr const char* g_range = domain::g;
-    const double g = parse_quantity(o.g, Dimension::acceleration, UnitSystem::si, "g", g_range);
-    if (!(g >= min_gravity && g <= 1e4)) throw UsageError{input_message("--g", o.g, g_range)};
+    const double g = read_input("g", o.g);
     ReadOptions ro;
     ro.track = o.track;
     const MeasuredPoints m = read_points_file(o.data, ro);
@@ -87,12 +85,8 @@ std::string run_air(ThrowInput in, const std::string& units, const std::string& 
 
 std::string run_balls(const std::optional<std::string>& rho_text, const std::string& g_text, const std::string& units, const std::string& format) {
     const UnitSystem u = parse_unit_system(units);
-    constexpr const char* rho_range = "a finite number > 0 (kg/m^3)";
-    constexpr const char* g_range = domain::g;
-    const double rho = rho_text ? parse_quantity(*rho_text, Dimension::density, u, "rho", rho_range) : standard_air_density;
-    const double g = parse_quantity(g_text, Dimension::acceleration, u, "g", g_range);
-    if (!(rho > 0 && std::isfinite(rho))) throw UsageError{input_message("--rho", *rho_text, rho_range)};
-    if (!(g >= min_gravity && g <= 1e4)) throw UsageError{input_message("--g", g_text, g_range)};
+    const double rho = rho_text ? read_input("rho", *rho_text, u) : standard_air_density;
+    const double g = read_input("g", g_text, u);
     const bool imp = u == UnitSystem::imperial;
     json arr = json::array();
     std::string txt = imp ? fmt::format("{:<18}{:>9}{:>10}{:>7}{:>12}{:>9}  {}\n", "name", "mass oz", "diam in", "c_d", "k s^2/m^2", "Vt mph", "source")

@@ -202,9 +202,7 @@ void add_grid_commands(CLI::App& app, Registry& r) {
                          spec.k = parse_axis("--k", o->k, Dimension::drag, domain::k);
                          spec.g = parse_quantity(o->g, Dimension::acceleration, UnitSystem::si, "g", domain::g);
                          spec.model = model_of("--model", o->model);
-                         constexpr const char* step_range = domain::step;
-                         spec.options.rk4_step = parse_quantity(o->step, Dimension::time, UnitSystem::si, "step", step_range);
-                         if (!(spec.options.rk4_step > 0 && spec.options.rk4_step <= 1)) throw UsageError{input_message("--step", o->step, step_range)};
+                         spec.options.rk4_step = read_input("step", o->step);
                          const auto threads = parse_count(o->threads, 0, 256, "threads");
                          if (double(spec.size()) > max_sweep_points)
                              throw UsageError{fmt::format("--v0, --angle, --k: the grid has {} points; must be at most {:g} (split it into several sweeps)",
@@ -240,9 +238,7 @@ void add_grid_commands(CLI::App& app, Registry& r) {
                     "  midair contour --range 130 --v0 50 --angle 10:80:15\n");
         r.push_back({sub, [o](Context& ctx) {
                          choice("--format", o->format, {"csv", "json"});
-                         constexpr const char* range_text = domain::range;
-                         const double range = parse_quantity(*o->range, Dimension::length, UnitSystem::si, "range", range_text);
-                         if (!(range > 0 && std::isfinite(range))) throw UsageError{input_message("--range", *o->range, range_text)};
+                         const double range = read_input("range", *o->range);
                          const auto ax = parse_axis("--angle", o->angles, Dimension::angle, domain::grid_angle);
                          for (double a : {ax.start, ax.stop})
                              if (!(a >= min_angle_deg && a <= 90)) throw UsageError{input_message("--angle", o->angles, domain::grid_angle)};

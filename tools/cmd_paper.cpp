@@ -160,10 +160,7 @@ std::string run_plot(PlotOptions& o) {
     std::optional<double> hline;
     if (o.range) {
         if (!ra) throw UsageError{"--range: only for range-angle"};
-        constexpr const char* range_text = domain::range;
-        const double r = parse_quantity(*o.range, Dimension::length, UnitSystem::si, "range", range_text);
-        if (!(r > 0 && std::isfinite(r))) throw UsageError{input_message("--range", *o.range, range_text)};
-        hline = r;
+        hline = read_input("range", *o.range);
     }
     // the output's folder must exist: plot creates none
     const std::filesystem::path outp(o.out);

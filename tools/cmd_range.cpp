@@ -10,11 +10,8 @@ namespace {
 
 /// --range: a finite length > 0.
 double range_of(const std::optional<std::string>& text, UnitSystem u) {
-    constexpr const char* range = domain::range;
     if (!text) throw UsageError{"--range is required"};
-    const double r = parse_quantity(*text, Dimension::length, u, "range", range);
-    if (!(r > 0 && std::isfinite(r))) throw UsageError{input_message("--range", *text, range)};
-    return r;
+    return read_input("range", *text, u);
 }
 
 json short_input(const Launch& l, UnitSystem u) {

@@ -90,6 +90,12 @@ Throw resolve(const ThrowInput& input, const ThrowRules& rules = {});
 /// (midair air). Throws invalid_input for conflicting or out-of-range values.
 std::optional<Air> resolve_air(const ThrowInput& input);
 
+/// One input outside a throw read by the domain's rules, as resolve() reads it: "range"
+/// (> 0 m), "g" (midair::domain::g), "rho" (> 0 kg/m^3), "step" (the rk4 step). The text may
+/// carry a unit; the value is SI. Throws invalid_input with the one-line message (the input
+/// spelled, the value as typed, the valid range).
+double read_input(std::string_view canonical, const std::string& text, UnitSystem units = UnitSystem::si, Spelling spelling = Spelling::cli);
+
 /// One sentence for each model ("analytic: Chudinov's formulas (4)-(8)").
 std::string describe(Model m);
 /// The same, naming the method the exact model uses for this launch (Cartesian
