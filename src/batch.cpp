@@ -113,6 +113,8 @@ const char* to_string(SimdIsa isa) noexcept {
 std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model model, unsigned threads,
                         const SolveOptions& options) noexcept {
     std::size_t n = std::min({in.v0.size(), in.angle_deg.size(), in.k.size()});
+    for (auto s : {in.g_lanes, in.height, in.wind})
+        if (!s.empty()) n = std::min(n, s.size());
     for (auto s : {out.range.size(), out.apex_x.size(), out.max_height.size(), out.flight_time.size(), out.ascent_time.size(),
                    out.impact_angle.size(), out.asymptote_x.size(), out.status.size()})
         n = std::min(n, s);
@@ -123,10 +125,14 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
         out.ascent_time[i] = out.impact_angle[i] = out.asymptote_x[i] = nan;
         out.status[i] = LaneStatus::invalid_input;
     };
-    auto lanes = [&](std::size_t lo, std::size_t hi) {
-        for (std::size_t i = lo + analytic_simd(isa, in, out, lo, hi); i < hi; ++i) {
+    const bool per_lane_g = !in.g_lanes.empty();
+    auto g_of = [&](std::size_t i) { return per_lane_g ? in.g_lanes[i] : in.g; };
+    auto scalar_lanes = [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t i = lo; i < hi; ++i) {
             try {
-                Characteristics c = solve({in.v0[i], in.angle_deg[i], in.k[i], in.g}, model, options);
+                Characteristics c = solve({in.v0[i], in.angle_deg[i], in.k[i], g_of(i), in.height.empty() ? 0.0 : in.height[i],
+                                           in.wind.empty() ? 0.0 : in.wind[i]},
+                                          model, options);
                 out.range[i] = c.range;
                 out.apex_x[i] = c.apex_x;
                 out.max_height[i] = c.max_height;
@@ -139,13 +145,35 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
                 invalid(i);
             }
         }
+    };
+    auto lanes = [&](std::size_t lo, std::size_t hi) {
+        if (isa == SimdIsa::scalar) {
+            scalar_lanes(lo, hi);
+        } else {
+            // SIMD over runs of lanes with one g (all of them when g is shared)
+            for (std::size_t a = lo; a < hi;) {
+                std::size_t b = a + 1;
+                if (per_lane_g) {
+                    while (b < hi && in.g_lanes[b] == in.g_lanes[a]) ++b;
+                } else {
+                    b = hi;
+                }
+                BatchInput run = in;
+                run.g = g_of(a);
+                scalar_lanes(a + analytic_simd(isa, run, out, a, b), b);
+                a = b;
+            }
+            // the analytic model's scalar code refuses a height or a wind
+            for (std::size_t i = lo; i < hi; ++i)
+                if ((!in.height.empty() && in.height[i] != 0) || (!in.wind.empty() && in.wind[i] != 0)) invalid(i);
+        }
         // never ok with a non-finite output: the domain is meant to exclude it (the property
         // tests walk its boundary), and should a lane still overflow it is invalid, not ok
         for (std::size_t i = lo; i < hi; ++i)
             if (out.status[i] == LaneStatus::ok &&
                 !(std::isfinite(out.range[i]) && std::isfinite(out.apex_x[i]) && std::isfinite(out.max_height[i]) &&
                   std::isfinite(out.flight_time[i]) && std::isfinite(out.ascent_time[i]) && std::isfinite(out.impact_angle[i]) &&
-                  (std::isfinite(out.asymptote_x[i]) || (out.asymptote_x[i] == std::numeric_limits<double>::infinity() && (in.k[i] == 0 || model == Model::parabolic)))))
+                  (std::isfinite(out.asymptote_x[i]) || (out.asymptote_x[i] == std::numeric_limits<double>::infinity() && (in.k[i] == 0 || model == Model::parabolic || (!in.wind.empty() && in.wind[i] != 0))))))
                 invalid(i);
     };
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());

@@ -11,58 +11,129 @@
 namespace midair {
 namespace {
 
-// The valid ranges, as every message states them (midair/launch.hpp).
-constexpr const char* v0_range = domain::v0;
-constexpr const char* angle_range = domain::angle;
-constexpr const char* g_range = domain::g;
-constexpr const char* height_range = domain::height;
-constexpr const char* wind_range = domain::wind;
-constexpr const char* k_range = domain::k;
-
 /// An error about a relation between inputs (two drag specifications, a missing partner)
 /// or a choice: a complete line, the names already spelled by the front end's Spelling.
 [[noreturn]] void relation(std::string parameter, std::string value, const std::string& message) {
     throw invalid_input(std::move(parameter), std::move(value), "", message);
 }
 
+bool positive(double v) { return v > 0 && std::isfinite(v); }
+bool height_ok(double h) { return std::fabs(h) <= 1e6 && (h == 0 || std::fabs(h) >= min_height); }
+
+/// The one table of inputs: dimension, valid range as messages state it, and the check
+/// apply() / read_input() make (nullptr: validate() checks it, as part of the Launch).
+struct InputRule {
+    std::string_view name;
+    Dimension dimension;
+    const char* range;
+    bool (*ok)(double);
+};
+constexpr InputRule input_rules[] = {
+    {"v0", Dimension::speed, domain::v0, nullptr},
+    {"angle", Dimension::angle, domain::angle, nullptr},
+    {"k", Dimension::drag, domain::k, nullptr},
+    {"vterm", Dimension::speed, "a finite number > 0 (m/s)", positive},
+    {"mass", Dimension::mass, "a finite number > 0 (kg)", positive},
+    {"diameter", Dimension::length, "a finite number > 0 (m)", positive},
+    {"cd", Dimension::none, "a finite number > 0", positive},
+    {"rho", Dimension::density, "a finite number > 0 (kg/m^3)", positive},
+    {"altitude", Dimension::length, "a number in [0, 11000] (m)", [](double v) { return v >= 0 && v <= 11000; }},
+    {"temperature", Dimension::temperature, "a number in [-50, 60] (deg C)", [](double v) { return v >= -50 && v <= 60; }},
+    {"pressure", Dimension::pressure, "a number in [10000, 120000] (Pa)", [](double v) { return v >= 1e4 && v <= 1.2e5; }},
+    {"humidity", Dimension::percent, "a number in [0, 100] (%)", [](double v) { return v >= 0 && v <= 100; }},
+    {"g", Dimension::acceleration, domain::g, [](double v) { return v >= min_gravity && v <= 1e4; }},
+    {"height", Dimension::length, domain::height, height_ok},
+    {"landing_height", Dimension::length, domain::height, height_ok},
+    {"wind", Dimension::speed, domain::wind, nullptr},
+    {"step", Dimension::time, domain::step, [](double v) { return v > 0 && v <= 1; }},
+    {"range", Dimension::length, domain::range, positive},
+};
+
+const InputRule& rule_of(std::string_view canonical) {
+    for (const auto& r : input_rules)
+        if (r.name == canonical) return r;
+    throw invalid_input(std::string(canonical), "", "an input of midair/throw.hpp (input_rules)");
+}
+
 struct Reader {
     const ThrowInput& in;
     std::string name(std::string_view canonical) const { return spell(canonical, in.spelling); }
-    double quantity(const std::string& text, Dimension d, std::string_view canonical, std::string_view range) const {
-        return parse_quantity(text, d, in.units, canonical, range, in.spelling);
-    }
     /// a value outside its range: the input as typed
-    [[noreturn]] void out_of_range(std::string_view canonical, const std::string& text, std::string_view range) const {
-        throw invalid_input(std::string(canonical), text, std::string(range), input_message(name(canonical), text, range));
+    [[noreturn]] void out_of_range(std::string_view canonical, const std::string& text) const {
+        const std::string range = rule_of(canonical).range;
+        throw invalid_input(std::string(canonical), text, range, input_message(name(canonical), text, range));
+    }
+    /// the text of an input, by its canonical name
+    const ThrowInput::Text& text(std::string_view canonical) const {
+        static const ThrowInput::Text none;
+        const std::pair<std::string_view, const ThrowInput::Text*> fields[] = {
+            {"v0", &in.v0},           {"angle", &in.angle},
+            {"k", &in.k},             {"vterm", &in.vterm},
+            {"mass", &in.mass},       {"diameter", &in.diameter},
+            {"cd", &in.cd},           {"rho", &in.rho},
+            {"altitude", &in.altitude}, {"temperature", &in.temperature},
+            {"pressure", &in.pressure}, {"humidity", &in.humidity},
+            {"g", &in.g},             {"height", &in.height},
+            {"landing_height", &in.landing_height}, {"wind", &in.wind},
+            {"step", &in.step}};
+        for (auto [n, t] : fields)
+            if (n == canonical) return *t;
+        return none;
     }
 };
 
+/// The air of a plan from its numbers, or the first input outside its range.
+std::optional<Air> air_of(ThrowPlan::AirFrom from, bool humidity, const ThrowValues& v, std::string_view& bad) {
+    auto ok = [&](std::string_view name, double x) {
+        if (bad.empty() && !rule_of(name).ok(x)) bad = rule_of(name).name;
+        return bad.empty();
+    };
+    if (from == ThrowPlan::AirFrom::altitude) {
+        if (!ok("altitude", v.altitude)) return std::nullopt;
+        return standard_atmosphere(v.altitude);
+    }
+    if (from == ThrowPlan::AirFrom::weather) {
+        if ((humidity && !ok("humidity", v.humidity)) || !ok("temperature", v.temperature) || !ok("pressure", v.pressure)) return std::nullopt;
+        return humid_air(v.temperature, v.pressure, humidity ? v.humidity / 100 : 0);
+    }
+    return std::nullopt;
+}
+
+/// The relations of the air inputs (no values read).
+ThrowPlan::AirFrom air_plan(const ThrowInput& in) {
+    const Reader r{in};
+    const bool weather = in.temperature || in.pressure || in.humidity;
+    if (in.altitude && weather)
+        relation("altitude", *in.altitude,
+                 fmt::format("{} and {}/{}/{}: give the air one way, not two", r.name("altitude"), r.name("temperature"), r.name("pressure"),
+                             r.name("humidity")));
+    if (in.altitude) return ThrowPlan::AirFrom::altitude;
+    if (!weather) return ThrowPlan::AirFrom::none;
+    if (!in.temperature || !in.pressure) {
+        const char* missing = !in.temperature ? "temperature" : "pressure";
+        relation(missing, "", fmt::format("{} is missing: {} and {} go together", r.name(missing), r.name("temperature"), r.name("pressure")));
+    }
+    return ThrowPlan::AirFrom::weather;
+}
+
 }  // namespace
 
+std::string_view input_range(std::string_view canonical) { return rule_of(canonical).range; }
+
+double parse_input(std::string_view canonical, const std::string& text, UnitSystem units, Spelling spelling) {
+    const InputRule& rule = rule_of(canonical);
+    return parse_quantity(text, rule.dimension, units, canonical, rule.range, spelling);
+}
+
 double read_input(std::string_view canonical, const std::string& text, UnitSystem units, Spelling spelling) {
-    ThrowInput in;
-    in.units = units;
-    in.spelling = spelling;
-    const Reader r{in};
-    struct Rule {
-        std::string_view name;
-        Dimension dimension;
-        const char* range;
-        bool (*ok)(double);
-    };
-    static constexpr Rule rules[] = {
-        {"range", Dimension::length, domain::range, [](double v) { return v > 0 && std::isfinite(v); }},
-        {"g", Dimension::acceleration, domain::g, [](double v) { return v >= min_gravity && v <= 1e4; }},
-        {"rho", Dimension::density, "a finite number > 0 (kg/m^3)", [](double v) { return v > 0 && std::isfinite(v); }},
-        {"step", Dimension::time, domain::step, [](double v) { return v > 0 && v <= 1; }},
-    };
-    for (const auto& rule : rules)
-        if (rule.name == canonical) {
-            const double v = r.quantity(text, rule.dimension, canonical, rule.range);
-            if (!rule.ok(v)) r.out_of_range(canonical, text, rule.range);
-            return v;
-        }
-    throw invalid_input(std::string(canonical), text, "range, g, rho or step (read_input)");
+    const InputRule& rule = rule_of(canonical);
+    const double v = parse_quantity(text, rule.dimension, units, canonical, rule.range, spelling);
+    if (rule.ok && !rule.ok(v)) {
+        ThrowInput in;
+        in.spelling = spelling;
+        Reader{in}.out_of_range(canonical, text);
+    }
+    return v;
 }
 
 std::string describe(Model m) {
@@ -81,58 +152,40 @@ std::string describe(Model m, const Launch& l) {
     return describe(m);
 }
 
-std::optional<Air> resolve_air(const ThrowInput& in) {
-    const Reader r{in};
-    const bool weather = in.temperature || in.pressure || in.humidity;
-    if (in.altitude && weather)
-        relation("altitude", *in.altitude,
-                 fmt::format("{} and {}/{}/{}: give the air one way, not two", r.name("altitude"), r.name("temperature"), r.name("pressure"),
-                             r.name("humidity")));
-    auto checked = [&](const char* canonical, const std::string& text, Dimension d, const char* range, double lo, double hi) {
-        double v = r.quantity(text, d, canonical, range);
-        if (!(v >= lo && v <= hi)) r.out_of_range(canonical, text, range);
-        return v;
+ThrowValues read_values(const ThrowInput& in) {
+    ThrowValues v;
+    auto read = [&](const ThrowInput::Text& text, const char* canonical, double& out) {
+        if (text) out = parse_input(canonical, *text, in.units, in.spelling);
     };
-    if (in.altitude) return standard_atmosphere(checked("altitude", *in.altitude, Dimension::length, "a number in [0, 11000] (m)", 0, 11000));
-    if (!weather) return std::nullopt;
-    if (!in.temperature || !in.pressure) {
-        const char* missing = !in.temperature ? "temperature" : "pressure";
-        relation(missing, "", fmt::format("{} is missing: {} and {} go together", r.name(missing), r.name("temperature"), r.name("pressure")));
-    }
-    const double rh = in.humidity ? checked("humidity", *in.humidity, Dimension::percent, "a number in [0, 100] (%)", 0, 100) : 0;
-    const double tc = checked("temperature", *in.temperature, Dimension::temperature, "a number in [-50, 60] (deg C)", -50, 60);
-    const double p = checked("pressure", *in.pressure, Dimension::pressure, "a number in [10000, 120000] (Pa)", 1e4, 1.2e5);
-    return humid_air(tc, p, rh / 100);
+    read(in.v0, "v0", v.v0), read(in.angle, "angle", v.angle), read(in.g, "g", v.g);
+    read(in.height, "height", v.height), read(in.landing_height, "landing_height", v.landing_height), read(in.wind, "wind", v.wind);
+    read(in.k, "k", v.k), read(in.vterm, "vterm", v.vterm);
+    read(in.altitude, "altitude", v.altitude), read(in.humidity, "humidity", v.humidity);
+    read(in.temperature, "temperature", v.temperature), read(in.pressure, "pressure", v.pressure);
+    read(in.rho, "rho", v.rho);
+    read(in.mass, "mass", v.mass), read(in.diameter, "diameter", v.diameter), read(in.cd, "cd", v.cd);
+    return v;
 }
 
-Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
+std::optional<Air> resolve_air(const ThrowInput& in) {
+    const ThrowPlan::AirFrom from = air_plan(in);
+    const ThrowValues v = read_values(in);
+    std::string_view bad;
+    auto air = air_of(from, in.humidity.has_value(), v, bad);
+    if (!bad.empty()) Reader{in}.out_of_range(bad, *Reader{in}.text(bad));
+    return air;
+}
+
+ThrowPlan plan(const ThrowInput& in, const ThrowRules& rules) {
     const Reader r{in};
-    Throw t;
-    t.input = in;
-    Launch& l = t.launch;
+    ThrowPlan p;
     auto required = [&](const ThrowInput::Text& v, const char* canonical) {
         if (!v) relation(canonical, "", fmt::format("{} is required", r.name(canonical)));
     };
     if (rules.need_v0) required(in.v0, "v0");
     if (rules.need_angle) required(in.angle, "angle");
-    t.v0_given = in.v0.has_value();
-    t.angle_given = in.angle.has_value();
-
-    l.v0 = in.v0 ? r.quantity(*in.v0, Dimension::speed, "v0", v0_range) : 1.0;
-    l.angle_deg = in.angle ? r.quantity(*in.angle, Dimension::angle, "angle", angle_range) : 45.0;
-    l.g = in.g ? r.quantity(*in.g, Dimension::acceleration, "g", g_range) : 9.81;
-    if (in.height) l.height = r.quantity(*in.height, Dimension::length, "height", height_range);
-    if (in.landing_height) {
-        // the library takes the launch height above the landing level: heights in the
-        // output are measured from the landing level (max_height is the apex above it)
-        const double land = r.quantity(*in.landing_height, Dimension::length, "landing_height", height_range);
-        auto in_range = [](double h) { return std::fabs(h) <= 1e6 && (h == 0 || std::fabs(h) >= min_height); };
-        if (!in_range(land)) r.out_of_range("landing_height", *in.landing_height, height_range);
-        if (in.height && !in_range(l.height)) r.out_of_range("height", *in.height, height_range);
-        l.height -= land;
-        t.height_parameter = in.height ? "height minus landing_height" : "landing_height";
-    }
-    if (in.wind) l.wind = r.quantity(*in.wind, Dimension::speed, "wind", wind_range);
+    p.height = in.height.has_value();
+    p.landing_height = in.landing_height.has_value();
 
     // drag: exactly one specification
     std::vector<std::string> given;
@@ -146,62 +199,39 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
         relation("k", "",
                  fmt::format("missing drag: give one of {} K, {} VT, {} NAME, or {} M {} D {} CD", r.name("k"), r.name("vterm"), r.name("ball"),
                              r.name("mass"), r.name("diameter"), r.name("cd")));
-    t.drag_given = !given.empty();
     if (in.rho && !physical && !in.ball)
         relation("rho", *in.rho,
                  fmt::format("{} = {}: only used with {}, {} and {}, or a physical {} preset", r.name("rho"), *in.rho, r.name("mass"),
                              r.name("diameter"), r.name("cd"), r.name("ball")));
-    const auto air = resolve_air(in);
+    p.air = air_plan(in);
+    p.humidity = in.humidity.has_value();
+    p.rho = in.rho.has_value();
+    const bool air = p.air != ThrowPlan::AirFrom::none;
     if (air && in.rho)
         relation("rho", *in.rho, fmt::format("{} = {} and the air options: give the air density one way, not two", r.name("rho"), *in.rho));
     if (air && !physical && (!in.ball || find_ball(*in.ball)))
         relation("altitude", "",
                  fmt::format("{}/{}/{}: only used with {}, {} and {}, or a physical {} preset", r.name("altitude"), r.name("temperature"),
                              r.name("pressure"), r.name("mass"), r.name("diameter"), r.name("cd"), r.name("ball")));
-    auto g_checked = [&] {  // physical drag divides by g: name g before k
-        if (!(l.g >= min_gravity && l.g <= 1e4)) r.out_of_range("g", in.g ? *in.g : format_value(l.g), g_range);
-    };
-    auto rho_of = [&] {
-        if (air) return air->density;
-        return in.rho ? read_input("rho", *in.rho, in.units, in.spelling) : standard_air_density;
-    };
-    auto viscosity = [&](double rho) {
-        // dry sea-level air scaled to the density when only rho is given
-        return air ? air->kinematic_viscosity : standard_atmosphere(0).kinematic_viscosity * standard_air_density / rho;
-    };
-    DragProvenance& d = t.drag;
+    using Source = DragProvenance::Source;
     if (given.empty()) {
-        d.parameter = "k";
+        p.drag = Source::none;
     } else if (in.k) {
-        l.k = r.quantity(*in.k, Dimension::drag, "k", k_range);
-        d.source = DragProvenance::Source::k;
-        d.parameter = "k";
+        p.drag = Source::k;
     } else if (in.vterm) {
-        const char* range = "a finite number > 0 (m/s)";
-        double vt = r.quantity(*in.vterm, Dimension::speed, "vterm", range);
-        if (!(vt > 0 && std::isfinite(vt))) r.out_of_range("vterm", *in.vterm, range);
-        l.k = k_from_terminal_speed(vt);
-        d.source = DragProvenance::Source::vterm;
-        d.parameter = "vterm";
-        d.note = fmt::format("from V_term = {} m/s", *in.vterm);
+        p.drag = Source::vterm;
     } else if (in.ball) {
-        d.parameter = "ball";
         if (auto b = find_ball(*in.ball)) {
             if (in.rho)
                 relation("rho", *in.rho,
                          fmt::format("{} = {}: the paper's presets have a fixed k; use a physical preset (midair balls)", r.name("rho"), *in.rho));
-            l.k = b->k;
-            d.source = DragProvenance::Source::paper_ball;
-            d.note = fmt::format("{} preset", b->name);
+            p.drag = Source::paper_ball;
+            p.paper_k = b->k;
+            p.ball_name = b->name;
         } else if (auto sb = find_sports_ball(*in.ball)) {
-            const double rho = rho_of();
-            g_checked();
-            l.k = sb->k(rho, l.g);
-            d.source = DragProvenance::Source::sports_ball;
-            d.diameter = sb->diameter;
-            d.rho = rho;
-            d.kinematic_viscosity = viscosity(rho);
-            d.note = fmt::format("{}: m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", sb->name, sb->mass, sb->diameter, sb->cd, rho);
+            p.drag = Source::sports_ball;
+            p.sports_ball = sb;
+            p.ball_name = sb->name;
         } else {
             relation("ball", *in.ball,
                      fmt::format("{} = '{}': unknown ball; must be one of {} (midair balls lists them)", r.name("ball"), *in.ball, ball_names()));
@@ -211,35 +241,120 @@ Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
             if (!*val)
                 relation(name, "",
                          fmt::format("{} is missing: {}, {} and {} go together", r.name(name), r.name("mass"), r.name("diameter"), r.name("cd")));
-        const double rho = rho_of();
-        auto positive = [&](const char* canonical, const std::string& text, Dimension dim, const char* range) {
-            double v = r.quantity(text, dim, canonical, range);
-            if (!(v > 0 && std::isfinite(v))) r.out_of_range(canonical, text, range);
-            return v;
-        };
-        const double m = positive("mass", *in.mass, Dimension::mass, "a finite number > 0 (kg)");
-        const double dia = positive("diameter", *in.diameter, Dimension::length, "a finite number > 0 (m)");
-        const double cd = positive("cd", *in.cd, Dimension::none, "a finite number > 0");
-        g_checked();
-        l.k = k_from_physical(m, dia, cd, rho, l.g);
-        d.source = DragProvenance::Source::physical;
-        d.parameter = "mass";
-        d.diameter = dia;
-        d.rho = rho;
-        d.kinematic_viscosity = viscosity(rho);
-        d.note = fmt::format("from m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", *in.mass, *in.diameter, *in.cd, rho);
+        p.drag = Source::physical;
     }
-    d.air = air;
     if (in.model) {
         auto m = parse_model(*in.model);
         if (!m)
             relation("model", *in.model,
                      fmt::format("{} = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", r.name("model"), *in.model));
-        t.model = *m;
+        p.model = *m;
     }
-    if (in.step) t.options.rk4_step = read_input("step", *in.step, in.units, in.spelling);
+    if (in.step) p.options.rk4_step = read_input("step", *in.step, in.units, in.spelling);
+    return p;
+}
+
+LaneThrow apply(const ThrowPlan& p, const ThrowValues& v) noexcept {
+    LaneThrow out;
+    Launch& l = out.launch;
+    l.v0 = v.v0, l.angle_deg = v.angle, l.g = v.g, l.wind = v.wind;
+    auto ok = [&](std::string_view name, double x) {
+        if (out.bad.empty() && !rule_of(name).ok(x)) out.bad = rule_of(name).name;
+        return out.bad.empty();
+    };
+    // the library takes the launch height above the landing level: heights in the output
+    // are measured from the landing level (max_height is the apex's height above it)
+    if (p.landing_height) {
+        if (!ok("landing_height", v.landing_height) || (p.height && !ok("height", v.height))) return out;
+        l.height = (p.height ? v.height : 0) - v.landing_height;
+    } else if (p.height) {
+        l.height = v.height;
+    }
+    using Source = DragProvenance::Source;
     try {
-        validate(l);
+        out.air = air_of(p.air, p.humidity, v, out.bad);
+        if (!out.bad.empty()) return out;
+        auto rho = [&] {  // physical drag: the air's density, rho, or sea level's
+            out.rho = out.air ? out.air->density : p.rho ? v.rho : standard_air_density;
+            return !p.rho || ok("rho", out.rho);
+        };
+        switch (p.drag) {
+            case Source::none: break;
+            case Source::k: l.k = v.k; break;
+            case Source::vterm:
+                if (!ok("vterm", v.vterm)) return out;
+                l.k = k_from_terminal_speed(v.vterm);
+                break;
+            case Source::paper_ball: l.k = p.paper_k; break;
+            case Source::sports_ball:  // divides by g: name g before k
+                if (!rho() || !ok("g", v.g)) return out;
+                l.k = p.sports_ball->k(out.rho, v.g);
+                break;
+            case Source::physical:
+                if (!rho() || !ok("mass", v.mass) || !ok("diameter", v.diameter) || !ok("cd", v.cd) || !ok("g", v.g)) return out;
+                l.k = k_from_physical(v.mass, v.diameter, v.cd, out.rho, v.g);
+                break;
+        }
+    } catch (const invalid_input& e) {  // not reached: every input was checked above
+        out.bad = rule_of(e.parameter()).name;
+    }
+    return out;
+}
+
+Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
+    const Reader r{in};
+    const ThrowValues v = read_values(in);
+    const ThrowPlan p = plan(in, rules);
+    const LaneThrow lane = apply(p, v);
+    if (!lane.bad.empty()) {
+        const auto& text = r.text(lane.bad);
+        r.out_of_range(lane.bad, text ? *text : format_value(lane.bad == "g" ? v.g : lane.bad == "rho" ? lane.rho : 0));
+    }
+    Throw t;
+    t.input = in;
+    t.launch = lane.launch;
+    t.model = p.model;
+    t.options = p.options;
+    t.v0_given = in.v0.has_value();
+    t.angle_given = in.angle.has_value();
+    t.drag_given = p.drag != DragProvenance::Source::none;
+    if (p.landing_height) t.height_parameter = p.height ? "height minus landing_height" : "landing_height";
+    DragProvenance& d = t.drag;
+    d.source = p.drag;
+    d.air = lane.air;
+    auto physical_air = [&](double diameter) {
+        d.diameter = diameter;
+        d.rho = lane.rho;
+        // dry sea-level air scaled to the density when only rho is given
+        d.kinematic_viscosity = lane.air ? lane.air->kinematic_viscosity : standard_atmosphere(0).kinematic_viscosity * standard_air_density / lane.rho;
+    };
+    using Source = DragProvenance::Source;
+    switch (p.drag) {
+        case Source::none:
+        case Source::k: d.parameter = "k"; break;
+        case Source::vterm:
+            d.parameter = "vterm";
+            d.note = fmt::format("from V_term = {} m/s", *in.vterm);
+            break;
+        case Source::paper_ball:
+            d.parameter = "ball";
+            d.note = fmt::format("{} preset", p.ball_name);
+            break;
+        case Source::sports_ball: {
+            const Ball& b = *p.sports_ball;
+            d.parameter = "ball";
+            physical_air(b.diameter);
+            d.note = fmt::format("{}: m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", b.name, b.mass, b.diameter, b.cd, lane.rho);
+            break;
+        }
+        case Source::physical:
+            d.parameter = "mass";
+            physical_air(v.diameter);
+            d.note = fmt::format("from m = {} kg, d = {} m, c_d = {}, rho = {:.5g} kg/m^3", *in.mass, *in.diameter, *in.cd, lane.rho);
+            break;
+    }
+    try {
+        validate(t.launch);
     } catch (const invalid_input& e) {
         throw t.explain(e);
     }

@@ -24,14 +24,20 @@ enum class LaneStatus : unsigned char {
     invalid_input = 1,  ///< the lane's input is outside the domain: outputs are NaN
 };
 
-/// Inputs, one value per lane (all spans of the same length n; g is shared).
+/// Inputs, one value per lane (all spans of the same length n; g is shared unless
+/// g_lanes is given).
 struct BatchInput {
     std::span<const double> v0, angle_deg, k;
     double g = 9.81;
+    /// Optional, one value per lane (empty: g above for every lane; 0 height and wind).
+    /// The analytic model takes runs of lanes with equal g on SIMD lanes, and refuses a
+    /// height or wind other than 0 (invalid lane), as its scalar code does.
+    std::span<const double> g_lanes = {}, height = {}, wind = {};
 };
 
 /// Outputs, one value per lane (spans of length >= n). asymptote_x is +infinity where
-/// there is no asymptote (k = 0, or the parabolic model: it is infinitely far), NaN only
+/// there is no asymptote (k = 0, or the parabolic model: it is infinitely far; with wind
+/// there is none: the flight tends to the wind's speed), NaN only
 /// for invalid lanes. The scalar API says the same with std::nullopt; the batch API cannot
 /// (its outputs are plain doubles for SIMD stores and numpy), and +infinity is the value
 /// that cannot be mistaken for a result or for an invalid lane. A lane is ok only when all

@@ -20,5 +20,6 @@
 #include "midair/measured.hpp"
 #include "midair/paper.hpp"
 #include "midair/throw.hpp"
+#include "midair/throw_batch.hpp"
 #include "midair/units.hpp"
 #include "midair/warnings.hpp"

@@ -25,6 +25,7 @@
 #include <string>
 
 #include "midair/air.hpp"
+#include "midair/balls.hpp"
 #include "midair/error.hpp"
 #include "midair/launch.hpp"
 #include "midair/model.hpp"
@@ -85,6 +86,58 @@ struct Throw {
 /// Resolves the inputs; throws invalid_input (one line naming the input) for anything
 /// outside the rules or the domain of midair/launch.hpp.
 Throw resolve(const ThrowInput& input, const ThrowRules& rules = {});
+
+// ---- the same rules as numbers, for one throw or every lane of a batch ----------------
+//
+// resolve() is plan() + read_values() + apply() + validate(): plan() settles once which
+// inputs are given and how they relate (the errors about relations, ball and model names);
+// apply() turns one set of SI numbers into a Launch, naming the first input outside its
+// range. midair/throw_batch.hpp applies one plan to many lanes.
+
+/// Which inputs are given and how they combine.
+struct ThrowPlan {
+    DragProvenance::Source drag = DragProvenance::Source::none;
+    enum class AirFrom { none, altitude, weather } air = AirFrom::none;
+    bool rho = false, humidity = false, height = false, landing_height = false;
+    double paper_k = 0;                    ///< the paper preset's printed k
+    std::optional<Ball> sports_ball;     ///< the physical preset
+    std::string ball_name;                 ///< the preset's name
+    Model model = Model::analytic;
+    SolveOptions options;
+};
+
+/// The numbers of one throw, SI (inputs the plan does not use are ignored).
+struct ThrowValues {
+    double v0 = 1, angle = 45, k = 0, vterm = 0, mass = 0, diameter = 0, cd = 0, rho = 0;
+    double altitude = 0, temperature = 0, pressure = 0, humidity = 0;  ///< humidity in %
+    double g = 9.81, height = 0, landing_height = 0, wind = 0;
+};
+
+/// One lane resolved: the Launch (not yet validated: midair::validate() or a model checks
+/// v0, angle, k, g, height, wind), the air density and air used by physical drag, and the
+/// canonical name of the first input outside its range (empty when none).
+struct LaneThrow {
+    Launch launch;
+    double rho = 0;
+    std::optional<Air> air;
+    std::string_view bad;
+};
+
+/// The plan of `input` (only which texts are given is read, and the ball, model and step);
+/// throws invalid_input for two drag specifications, a missing partner (mass without cd,
+/// temperature without pressure), an input given where it is not used, an unknown ball or
+/// model, a step outside (0, 1].
+ThrowPlan plan(const ThrowInput& input, const ThrowRules& rules = {});
+/// Every number given in `input`, read with its unit (parse errors only: ranges are apply()'s).
+ThrowValues read_values(const ThrowInput& input);
+/// One lane under a plan. Never throws.
+LaneThrow apply(const ThrowPlan& plan, const ThrowValues& values) noexcept;
+/// The valid range of an input as messages state it ("a finite number > 0 (m/s)").
+std::string_view input_range(std::string_view canonical);
+/// The value of an input in SI from its text and unit (parse errors only), by the same
+/// table of dimensions resolve() reads with: any input name of ThrowInput, or "range".
+double parse_input(std::string_view canonical, const std::string& text, UnitSystem units = UnitSystem::si,
+                   Spelling spelling = Spelling::cli);
 
 /// The air of altitude or temperature/pressure/humidity, or nullopt when none is given
 /// (midair air). Throws invalid_input for conflicting or out-of-range values.

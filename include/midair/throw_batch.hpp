@@ -1,0 +1,34 @@
+// midair/throw_batch.hpp -- many throws stated as users state them, in one call.
+//
+// The array form of midair/throw.hpp for front ends that take arrays (the Python package):
+// one ThrowPlan (which inputs are given, settled once by midair::plan()) applied to every
+// lane's numbers by midair::apply(), then midair::solve_batch() on the Launches. Lanes
+// never throw: a lane whose input is outside its range or the domain gets NaN outputs and
+// LaneStatus::invalid_input, as in midair/batch.hpp.
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include "midair/batch.hpp"
+#include "midair/throw.hpp"
+
+namespace midair {
+
+/// The numbers of the lanes, SI (angles in degrees, humidity in %). Each column is empty
+/// (not given: the plan does not read it, or ThrowValues' default), one value (the same for
+/// every lane), or n values.
+struct ThrowColumns {
+    using Column = std::span<const double>;
+    Column v0 = {}, angle = {}, k = {}, vterm = {}, mass = {}, diameter = {}, cd = {}, rho = {};
+    Column altitude = {}, temperature = {}, pressure = {}, humidity = {};
+    Column g = {}, height = {}, landing_height = {}, wind = {};
+};
+
+/// Resolves and solves n lanes on up to `threads` threads (0: all) with the plan's model and
+/// options; returns n, or 0 when a column's size is neither 0, 1 nor n or an output is
+/// shorter than n (then nothing is written). Never throws.
+std::size_t solve_throws(const ThrowPlan& plan, const ThrowColumns& columns, std::size_t n, const BatchOutput& out,
+                         unsigned threads = 0) noexcept;
+
+}  // namespace midair
