@@ -61,36 +61,17 @@ std::string run_compare(const Throw& t, const std::string& format) {
 
 std::string run_trajectory(const Throw& t, const std::string& format, int points, const std::string& curve) {
     const UnitSystem u = t.units();
-    auto len = [u](double v) { return to_display(v, Dimension::length, u); };
-    std::vector<std::string> columns;
-    std::vector<std::vector<double>> rows;
-    std::string formula;
-    if (t.model == Model::analytic) {
-        const AnalyticLaunch al(t.launch);
-        const auto& c = al.characteristics();
-        const bool by_x = curve == "x";
-        columns = by_x ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"t", "y"};
-        formula = by_x ? "y(x), formula (5)" : "y(t), formula (9)";
-        const double end = by_x ? c.range : c.flight_time;
-        for (int i = 0; i < points; ++i) {
-            const double s = end * i / (points - 1);
-            rows.push_back({by_x ? len(s) : s, len(by_x ? al.height_at_x(s) : al.height_at_t(s))});
+    const Trajectory tr = trajectory(t.launch, t.model, points, curve == "t" ? Curve::t : Curve::x, t.options);
+    std::vector<std::string> columns(tr.columns.begin(), tr.columns.end());
+    const std::string& formula = tr.formula;
+    // SI to the unit system: times stay s, velocities (vx, vy) in ft/s with imperial
+    std::vector<std::vector<double>> rows = tr.points;
+    for (auto& r : rows)
+        for (std::size_t i = 0; i < r.size(); ++i) {
+            const std::string_view c = tr.columns[i];
+            if (c == "x" || c == "y") r[i] = to_display(r[i], Dimension::length, u);
+            else if (c == "vx" || c == "vy") r[i] = velocity_to_display(r[i], u);
         }
-    } else {
-        columns = {"t", "x", "y", "vx", "vy"};
-        std::vector<State> st;
-        if (t.model == Model::exact) {
-            st = ExactLaunch(t.launch).sample(points);
-            formula = "exact: system (1) integrated by Dormand-Prince 5(4), tolerance 1e-12";
-        } else if (t.model == Model::rk4) {
-            st = sample_rk4(t.launch, points, t.options.rk4_step);
-            formula = fmt::format("rk4: classical Runge-Kutta, step {} s", t.options.rk4_step);
-        } else {
-            st = sample_parabolic(t.launch, points);
-            formula = "parabolic: no drag";
-        }
-        for (const auto& s : st) rows.push_back({s.t, len(s.x), len(s.y), velocity_to_display(s.vx, u), velocity_to_display(s.vy, u)});
-    }
     if (format == "json") {
         json j{{"model", std::string(to_string(t.model))}, {"curve", formula}, {"input", input_json(t.launch, u)},
                {"units", units_json(u)}, {"columns", columns}, {"points", rows}};

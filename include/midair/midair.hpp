@@ -21,5 +21,6 @@
 #include "midair/paper.hpp"
 #include "midair/throw.hpp"
 #include "midair/throw_batch.hpp"
+#include "midair/trajectory.hpp"
 #include "midair/units.hpp"
 #include "midair/warnings.hpp"
