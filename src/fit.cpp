@@ -264,6 +264,9 @@ FitResult fit_trajectory(std::span<const double> t, std::span<const double> x, s
     res.angle = est(1);
     res.k = est(2);
     if (options.fit_height) res.height = est(3);
+    res.covariance.resize(std::size_t(n) * n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) res.covariance[std::size_t(i) * n + j] = cov(i, j);
     res.residual_rms = std::sqrt(rss / m);
     res.points = int(npts);
     res.iterations = iterations;

@@ -66,19 +66,8 @@ struct Reader {
     /// the text of an input, by its canonical name
     const ThrowInput::Text& text(std::string_view canonical) const {
         static const ThrowInput::Text none;
-        const std::pair<std::string_view, const ThrowInput::Text*> fields[] = {
-            {"v0", &in.v0},           {"angle", &in.angle},
-            {"k", &in.k},             {"vterm", &in.vterm},
-            {"mass", &in.mass},       {"diameter", &in.diameter},
-            {"cd", &in.cd},           {"rho", &in.rho},
-            {"altitude", &in.altitude}, {"temperature", &in.temperature},
-            {"pressure", &in.pressure}, {"humidity", &in.humidity},
-            {"g", &in.g},             {"height", &in.height},
-            {"landing_height", &in.landing_height}, {"wind", &in.wind},
-            {"step", &in.step}};
-        for (auto [n, t] : fields)
-            if (n == canonical) return *t;
-        return none;
+        const ThrowInput::Text* t = input_field(in, canonical);
+        return t ? *t : none;
     }
 };
 
@@ -117,6 +106,24 @@ ThrowPlan::AirFrom air_plan(const ThrowInput& in) {
 }
 
 }  // namespace
+
+ThrowInput::Text* input_field(ThrowInput& in, std::string_view canonical) {
+    const std::pair<std::string_view, ThrowInput::Text*> fields[] = {
+        {"v0", &in.v0},         {"angle", &in.angle},       {"k", &in.k},
+        {"vterm", &in.vterm},   {"ball", &in.ball},         {"mass", &in.mass},
+        {"diameter", &in.diameter}, {"cd", &in.cd},         {"rho", &in.rho},
+        {"altitude", &in.altitude}, {"temperature", &in.temperature}, {"pressure", &in.pressure},
+        {"humidity", &in.humidity}, {"g", &in.g},           {"height", &in.height},
+        {"landing_height", &in.landing_height}, {"wind", &in.wind}, {"model", &in.model},
+        {"step", &in.step}};
+    for (auto [n, t] : fields)
+        if (n == canonical) return t;
+    return nullptr;
+}
+
+const ThrowInput::Text* input_field(const ThrowInput& in, std::string_view canonical) {
+    return input_field(const_cast<ThrowInput&>(in), canonical);
+}
 
 std::string_view input_range(std::string_view canonical) { return rule_of(canonical).range; }
 

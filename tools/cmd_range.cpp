@@ -64,51 +64,37 @@ std::string run_angles(const Throw& t, double range, const std::string& format) 
                        a.low == a.high && a.low != a.max.angle ? "   (the only angle that lands there)" : "", len(a.max.range), L, a.max.angle);
 }
 
-std::string run_inverse(Throw t, double range, const std::string& format) {
-    const int given = t.v0_given + t.angle_given + t.drag_given;
-    if (given != 2)
-        throw UsageError{fmt::format("--range: give exactly two of --v0, --angle and a drag option (got {}); the third is solved for", given)};
-    const UnitSystem u = t.units();
+std::string run_inverse(const Throw& thrown, double range, const std::string& format) {
+    Inverse inv;
+    try {
+        inv = solve_inverse(thrown, range);
+    } catch (const invalid_input& e) {
+        if (e.parameter() == "range" && e.valid_range().empty()) throw UsageError{e.what()};
+        throw;
+    }
+    const UnitSystem u = thrown.units();
     const auto len = [u](double v) { return to_display(v, Dimension::length, u); };
     const auto spd = [u](double v) { return to_display(v, Dimension::speed, u); };
     const char* L = unit_name(Dimension::length, u);
-    std::string solved;
-    json j{{"model", std::string(to_string(t.model))}};
-    std::optional<double> angle_high;
-    bool ok = true;
-    if (!t.v0_given) {
-        solved = "v0";
-        auto v = speed_for_range(range, t.launch, t.model, t.options);
-        ok = v.has_value();
-        if (ok) t.launch.v0 = *v;
-    } else if (!t.drag_given) {
-        solved = "k";
-        auto k = drag_for_range(range, t.launch, t.model, t.options);
-        ok = k.has_value();
-        if (ok) t.launch.k = *k;
-    } else {
-        solved = "angle";
-        auto a = angles_for_range(range, t.launch, t.model, t.options);
-        ok = a.reachable;
-        if (ok) t.launch.angle_deg = a.low, angle_high = a.high;
-    }
+    const std::string& solved = inv.solved;
+    json j{{"model", std::string(to_string(thrown.model))}};
     j["solved"] = solved;
-    j["reachable"] = ok;
-    if (!ok) {
-        std::string why = solved == "v0" ? "no speed within the domain (v0 <= 1e6 m/s, k v0^2 <= 1e8) reaches it"
-                                         : "it exceeds the maximum range at this speed and drag";
-        if (solved == "k") {
-            // beyond the drag-free range, or shorter than the heaviest drag of the domain gives
-            Launch free = t.launch;
+    j["reachable"] = inv.reachable;
+    if (!inv.reachable) {
+        std::string why = inv.why;
+        // the one length in the reason, in the unit system
+        if (solved == "k" && why.find("drag-free range") != std::string::npos) {
+            Launch free = thrown.launch;
             free.k = 0;
-            const double L0 = solve(free, t.model, t.options).range;
-            why = range > L0 ? fmt::format("it exceeds the drag-free range {:.10g} {} at this speed and angle", len(L0), L)
-                             : fmt::format("it is shorter than the range with the heaviest drag of the domain (k v0^2 = {:g})", max_drag_parameter);
+            why = fmt::format("it exceeds the drag-free range {:.10g} {} at this speed and angle", len(solve(free, thrown.model, thrown.options).range), L);
         }
         j["range"] = len(range);
         throw Failure{fmt::format("--range = {:.10g} {}: unreachable: {}", len(range), L, why), format == "json" ? j.dump(2) + "\n" : ""};
     }
-    const double Lr = solve(t.launch, t.model, t.options).range;
+    Throw t = thrown;
+    t.launch = inv.launch;
+    const std::optional<double>& angle_high = inv.angle_high;
+    const double Lr = inv.range;
     j["v0"] = spd(t.launch.v0);
     j["angle"] = t.launch.angle_deg;
     if (angle_high) j["angles"] = {t.launch.angle_deg, *angle_high};

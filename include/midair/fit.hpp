@@ -50,6 +50,9 @@ struct FitResult {
     Estimate angle;                 ///< launch angle, degrees
     Estimate k;                     ///< drag constant, s^2/m^2 (>= 0; 0 with k_at_bound for drag-free data)
     std::optional<Estimate> height; ///< launch height, m (when fitted)
+    /// The covariance matrix s^2 (J^T J)^-1, row-major, n x n in the parameters' order
+    /// v0 (m/s), angle (deg), k (s^2/m^2)[, height (m)]; its diagonal is the sigmas squared.
+    std::vector<double> covariance;
     double residual_rms = 0;        ///< sqrt(RSS / m), m
     std::vector<double> residuals;  ///< model minus data, m (x then y per point for t, x, y data)
     int points = 0, iterations = 0;

@@ -20,6 +20,7 @@
 #include "midair/measured.hpp"
 #include "midair/paper.hpp"
 #include "midair/throw.hpp"
+#include "midair/inverse.hpp"
 #include "midair/throw_batch.hpp"
 #include "midair/trajectory.hpp"
 #include "midair/units.hpp"

@@ -47,6 +47,11 @@ struct ThrowInput {
     Spelling spelling = Spelling::cli;
 };
 
+/// The field of an input by its canonical name ("landing_height"), "ball", "model", "step"
+/// included), or nullptr for a name that is not a field of ThrowInput.
+ThrowInput::Text* input_field(ThrowInput& input, std::string_view canonical);
+const ThrowInput::Text* input_field(const ThrowInput& input, std::string_view canonical);
+
 /// What the caller requires. A speed or angle not given (where allowed) is a placeholder
 /// (1 m/s, 45 deg) that the caller replaces by what it solves for.
 struct ThrowRules {
