@@ -16,6 +16,10 @@ packages=(
   python3 python3-mpmath                  # scripts/gen_reference.py (reference data), figure tests
   python3-jsonschema                      # the JSON contracts test (docs/schema)
   gnuplot-nox                             # figures (midair plot, midair paper --figures)
+  python3-dev python3-pybind11 pybind11-dev python3-numpy    # the Python package (python/)
+  python3-pytest python3-venv python3-setuptools python3-wheel python3-pip  # its tests, pip install .
+  python3-pandas python3-xarray python3-dask python3-distributed  # to_pandas, sweep as xarray, midair.dask
+  python3-matplotlib python3-scipy        # docs/python.md figures, bench/python_bench.py (solve_ivp)
 )
 missing=()
 for p in "${packages[@]}"; do

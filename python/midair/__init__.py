@@ -1,0 +1,352 @@
+"""midair: projectile flight under gravity and quadratic air drag (P. Chudinov's formulas).
+
+A numpy-first front end of the C++ library. Every rule of a throw (how drag is given, the
+air, units, launch and landing heights, the valid range of every input and the messages)
+is the library's; this package only converts Python values.
+
+Units: SI floats by default (m/s, degrees, m, kg, s, s^2/m^2); where a value is a string it
+may carry a unit as on the command line ("30 mph", "2.9in", "86F"), and ``units="imperial"``
+makes bare numbers mph, ft, oz, deg F, inHg as in the CLI.
+
+Scalars in, a :class:`Result` of floats out; arrays in (anything with a shape, 0-d
+included), numpy arrays of the broadcast shape out, with a ``status`` array: a bad lane is
+NaN with status 1 (``midair.INVALID``) and never raises. Scalar bad input raises
+:class:`InvalidInput` (a ``ValueError``) naming the argument, its value and its valid range.
+
+    >>> import midair
+    >>> r = midair.solve(55, 45, ball="baseball")
+    >>> round(r.range, 2)
+    137.04
+"""
+from __future__ import annotations
+
+import numbers
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+from ._core import FitFailure, InvalidInput
+
+__all__ = [
+    "InvalidInput", "FitFailure", "Result", "Trajectory", "solve", "trajectory", "optimal", "angles", "inverse",
+    "sweep", "fit", "air", "balls", "paper", "CHARACTERISTICS", "OK", "INVALID", "__version__",
+]
+__version__ = _core.version
+
+#: The seven characteristics, in the paper's order, with their units.
+CHARACTERISTICS = {
+    "range": "m", "apex_x": "m", "max_height": "m", "flight_time": "s",
+    "ascent_time": "s", "impact_angle": "deg", "asymptote_x": "m",
+}
+#: Lane status values of array calls.
+OK, INVALID = 0, 1
+
+# the numeric inputs of a throw (canonical names of the library's ThrowInput)
+_NUMERIC = ("v0", "angle", "k", "vterm", "mass", "diameter", "cd", "rho", "altitude", "temperature",
+            "pressure", "humidity", "g", "height", "landing_height", "wind")
+_MODELS = ("analytic", "exact", "rk4", "parabolic")
+
+
+def _is_scalar(x: Any) -> bool:
+    return not hasattr(x, "shape") and not isinstance(x, (list, tuple))
+
+
+def _text(name: str, x: Any) -> str:
+    """A scalar as the text the library reads: a string as given, a number by its repr
+    (which round-trips, so the library reads the same double)."""
+    if isinstance(x, str):
+        return x
+    if isinstance(x, (bool, np.bool_)):
+        raise TypeError(f"{name} = {x!r}: must be a number or a string with a unit, not a bool")
+    if isinstance(x, numbers.Integral):
+        return str(int(x))
+    if isinstance(x, numbers.Real):
+        return repr(float(x))
+    raise TypeError(f"{name} = {x!r}: must be a number, a string with a unit or a numeric array, not {type(x).__name__}")
+
+
+def _string(name: str, x: Any) -> str:
+    if not isinstance(x, str):
+        raise TypeError(f"{name} = {x!r}: must be a string, not {type(x).__name__}")
+    return x
+
+
+def _texts(args: dict) -> dict:
+    """{name: text} of the given scalar inputs (None: not given)."""
+    out = {}
+    for name, x in args.items():
+        if x is None:
+            continue
+        out[name] = _string(name, x) if name in ("ball", "model") else _text(name, x)
+    return out
+
+
+def _column(name: str, x: Any, units: str) -> np.ndarray:
+    """An input as a float64 array (a string: parsed with its unit by the library)."""
+    if isinstance(x, str):
+        return np.asarray(_core.parse_input(name, x, units), dtype=np.float64)
+    a = np.asarray(x)
+    if a.dtype.kind not in "iuf":
+        raise TypeError(f"{name}: must be numbers (an int or float array), not an array of dtype {a.dtype}")
+    a = a.astype(np.float64, copy=False)
+    if units != "si":
+        # bare numbers in the unit system's unit: every conversion of the library is affine,
+        # SI = zero + (one - zero) x, with zero and one converted by the library itself
+        zero, one = _core.parse_input(name, "0", units), _core.parse_input(name, "1", units)
+        if (zero, one) != (0.0, 1.0):
+            a = zero + (one - zero) * a
+    return a
+
+
+class Result:
+    """The seven characteristics of a flight (SI: m, s, degrees).
+
+    Attributes: range, apex_x, max_height, flight_time, ascent_time, impact_angle,
+    asymptote_x (None / +inf where there is none: no drag, or wind), and for array calls
+    ``status`` (0 ok, 1 invalid lane); for scalar calls ``launch`` (the resolved inputs),
+    ``model``, ``drag`` (where k came from) and ``warnings`` (list of dicts: code, quantity,
+    value, limits, message).
+    """
+
+    def __init__(self, values: dict, status=None, launch=None, model=None, drag="", warnings=()):
+        self._values = values
+        for key, v in values.items():
+            setattr(self, key, v)
+        self.status = status
+        self.launch = launch
+        self.model = model
+        self.drag = drag
+        self.warnings = list(warnings)
+
+    def as_dict(self) -> dict:
+        """The seven characteristics (and status for arrays) as a dict."""
+        d = dict(self._values)
+        if self.status is not None:
+            d["status"] = self.status
+        return d
+
+    def to_pandas(self):
+        """A pandas DataFrame, one row per lane (arrays flattened in C order)."""
+        import pandas as pd
+        d = {k: np.ravel(v) if self.status is not None else [v] for k, v in self.as_dict().items()}
+        return pd.DataFrame(d)
+
+    def __repr__(self) -> str:
+        if self.status is None:
+            body = ", ".join(f"{k}={v!r}" for k, v in self._values.items())
+        else:
+            body = f"shape={np.shape(self.status)}, invalid={int(np.count_nonzero(self.status))}"
+        return f"midair.Result({body})"
+
+
+def _throw_args(v0, angle, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure, humidity,
+                g, height, landing_height, wind, model, step):
+    return dict(v0=v0, angle=angle, k=k, vterm=vterm, ball=ball, mass=mass, diameter=diameter, cd=cd, rho=rho,
+                altitude=altitude, temperature=temperature, pressure=pressure, humidity=humidity, g=g,
+                height=height, landing_height=landing_height, wind=wind, model=model, step=step)
+
+
+def solve(v0, angle, *, k=None, vterm=None, ball=None, mass=None, diameter=None, cd=None, rho=None,
+          altitude=None, temperature=None, pressure=None, humidity=None, g=None, height=None,
+          landing_height=None, wind=None, model: str = "analytic", step=None, units: str = "si",
+          check: bool = False, threads: int = 0) -> Result:
+    """The seven characteristics of a flight: range L, apex abscissa x_a, maximum height H,
+    flight time T, ascent time t_a, impact angle theta_d, vertical asymptote x_as.
+
+    v0        launch speed, m/s (> 0)
+    angle     launch angle, degrees above the horizontal
+    drag      exactly one of: k (s^2/m^2), vterm (terminal speed, m/s), ball (a preset name,
+              see balls()), or mass (kg) + diameter (m) + cd with the air: rho (kg/m^3),
+              or altitude (m, ISA), or temperature (deg C) + pressure (Pa) [+ humidity, %]
+    g         gravity, m/s^2 (default 9.81)
+    height, landing_height   above the same ground, m (the paper's formulas need both 0)
+    wind      horizontal wind, m/s, + tailwind (exact and rk4 models)
+    model     "analytic" (formulas (4)-(8)), "exact", "rk4" (step, s), "parabolic"
+    units     "si" or "imperial": the unit of bare numbers
+    check     scalar calls: also compare the formulas with the exact model (warnings)
+    threads   array calls: threads to use (0: all cores)
+
+    Numbers or strings with units ("30 mph"); scalars give a Result of floats, arrays of any
+    int or float dtype and layout broadcast like numpy and give arrays of the broadcast shape
+    plus ``status`` (NaN and status 1 for a lane outside the domain, never an exception).
+    Raises InvalidInput (a ValueError) for scalar input outside its domain and for inputs
+    that do not fit together (two drag specifications), TypeError for a wrong type.
+
+    >>> midair.solve(55, 45, ball="baseball").range             # Table 1: 137.04 m
+    >>> midair.solve(np.linspace(10, 60, 6), 45, vterm=35).range  # an array
+    """
+    args = _throw_args(v0, angle, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure,
+                       humidity, g, height, landing_height, wind, model, step)
+    numeric = {n: args[n] for n in _NUMERIC if args[n] is not None}
+    if all(_is_scalar(x) for x in numeric.values()):
+        r = _core.solve_one(_texts(args), _string("units", units), bool(check))
+        values = {key: (v if v is not None else None) for key, v in r["values"].items()}
+        return Result(values, launch=r["launch"], model=r["model"], drag=r["drag"], warnings=r["warnings"])
+    units = _string("units", units)
+    _core.parse_input("v0", "1", units)  # an unknown unit system raises InvalidInput naming units
+    columns = {n: _column(n, x, units) for n, x in numeric.items()}
+    shape = np.broadcast_shapes(*(c.shape for c in columns.values()))
+    n = int(np.prod(shape, dtype=np.int64))
+    flat = {}
+    for name, c in columns.items():
+        flat[name] = c.reshape(1) if c.size == 1 else np.ascontiguousarray(np.broadcast_to(c, shape)).reshape(-1)
+    # the plan reads only which inputs are given; an array's text appears only in messages
+    texts = _texts({key: args[key] for key in ("ball", "model", "step") if args[key] is not None})
+    for name in columns:
+        texts[name] = "<array>"
+    *outs, status = _core.solve_many(texts, flat, n, int(threads))
+    values = {key: o.reshape(shape) for key, o in zip(CHARACTERISTICS, outs)}
+    return Result(values, status=status.reshape(shape), model=model)
+
+
+class Trajectory:
+    """Points of one flight: numpy arrays named by ``columns`` (x, y for the analytic model's
+    y(x), formula (5); t, y for y(t), formula (9); t, x, y, vx, vy for the other models), SI."""
+
+    def __init__(self, formula: str, columns: list, points: np.ndarray, result: Result):
+        self.formula = formula
+        self.columns = tuple(columns)
+        self.points = points
+        self.result = result
+        for i, c in enumerate(columns):
+            setattr(self, c, points[:, i])
+
+    def as_dict(self) -> dict:
+        return {c: self.points[:, i] for i, c in enumerate(self.columns)}
+
+    def to_pandas(self):
+        import pandas as pd
+        return pd.DataFrame(self.as_dict())
+
+    def __repr__(self) -> str:
+        return f"midair.Trajectory({self.formula!r}, columns={self.columns}, points={len(self.points)})"
+
+
+def trajectory(v0, angle, *, k=None, vterm=None, ball=None, mass=None, diameter=None, cd=None, rho=None,
+               altitude=None, temperature=None, pressure=None, humidity=None, g=None, height=None,
+               landing_height=None, wind=None, model: str = "analytic", step=None, units: str = "si",
+               points: int = 101, curve: str = "x") -> Trajectory:
+    """The points of one flight from launch to landing (scalar inputs; as midair.solve).
+
+    points    number of points, 2..1000000, equally spaced in x (curve="x") or t
+    curve     analytic model: "x" for y(x) by formula (5), "t" for y(t) by formula (9)
+    Returns a Trajectory whose attributes x, y (and t, vx, vy for the other models) are numpy
+    arrays in m, s, m/s; ``result`` holds the seven characteristics.
+    """
+    args = _throw_args(v0, angle, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure,
+                       humidity, g, height, landing_height, wind, model, step)
+    if isinstance(points, bool) or not isinstance(points, numbers.Integral):
+        raise TypeError(f"points = {points!r}: must be an int")
+    texts = _texts(args)
+    formula, columns, pts = _core.trajectory_one(texts, _string("units", units), int(points), _string("curve", curve))
+    r = _core.solve_one(texts, units, False)
+    return Trajectory(formula, columns, pts, Result(r["values"], launch=r["launch"], model=r["model"], drag=r["drag"]))
+
+
+def optimal(v0, *, k=None, vterm=None, ball=None, mass=None, diameter=None, cd=None, rho=None, altitude=None,
+            temperature=None, pressure=None, humidity=None, g=None, height=None, landing_height=None, wind=None,
+            model: str = "analytic", step=None, units: str = "si") -> dict:
+    """The launch angle of maximum range (degrees) and that range (m): Table 2.
+    Returns {"angle", "range", "model", "launch"}."""
+    args = _throw_args(v0, None, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure,
+                       humidity, g, height, landing_height, wind, model, step)
+    return _core.optimal_one(_texts(args), _string("units", units))
+
+
+def angles(range, v0, *, k=None, vterm=None, ball=None, mass=None, diameter=None, cd=None, rho=None,
+           altitude=None, temperature=None, pressure=None, humidity=None, g=None, height=None,
+           landing_height=None, wind=None, model: str = "analytic", step=None, units: str = "si") -> dict:
+    """Both launch angles (degrees) that give the range (m) at this speed and drag (Figure 4).
+    Returns {"reachable", "low", "high" (None when unreachable), "optimal_angle", "max_range", ...}."""
+    args = _throw_args(v0, None, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure,
+                       humidity, g, height, landing_height, wind, model, step)
+    return _core.angles_one(_text("range", range), _texts(args), _string("units", units))
+
+
+def inverse(range, *, v0=None, angle=None, k=None, vterm=None, ball=None, mass=None, diameter=None, cd=None,
+            rho=None, altitude=None, temperature=None, pressure=None, humidity=None, g=None, height=None,
+            landing_height=None, wind=None, model: str = "analytic", step=None, units: str = "si") -> dict:
+    """The speed (m/s), angle (degrees) or drag k (s^2/m^2) that gives the range (m): give
+    exactly two of v0, angle and a drag option. Returns {"solved", "reachable", "why", "v0",
+    "angle", "angle_high", "k", "range" (the check), "target", "model"}."""
+    args = _throw_args(v0, angle, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure,
+                       humidity, g, height, landing_height, wind, model, step)
+    return _core.inverse_one(_text("range", range), _texts(args), _string("units", units))
+
+
+def _axis(name: str, a) -> list:
+    """A number, or (start, stop, count) / (start, stop, count, "log")."""
+    if _is_scalar(a):
+        v = float(_core.parse_input(name, a, "si")) if isinstance(a, str) else float(a)
+        return [v, v, 1, 0]
+    a = tuple(a)
+    log = len(a) == 4 and a[3] == "log"
+    if len(a) not in (3, 4) or (len(a) == 4 and not log):
+        raise InvalidInput(f"{name} = {a!r}: must be a number, (start, stop, count) or (start, stop, count, 'log')")
+    start, stop = (float(_core.parse_input(name, x, "si")) if isinstance(x, str) else float(x) for x in a[:2])
+    count = a[2]
+    if isinstance(count, bool) or not isinstance(count, numbers.Integral) or not 1 <= count <= 100000:
+        raise InvalidInput(f"{name} = {a!r}: count must be a whole number in [1, 100000]")
+    if log and not (start > 0 and stop > 0):
+        raise InvalidInput(f"{name} = {a!r}: a 'log' axis needs start and stop > 0")
+    return [start, stop, int(count), 1 if log else 0]
+
+
+def sweep(v0, angle, k, *, g: float = 9.81, model: str = "analytic", step: float = 1e-3, threads: int = 0,
+          as_xarray: Optional[bool] = None):
+    """The characteristics on a grid v0 x angle x k (the surface L(theta0, k) of Figure 5).
+
+    Each axis: a number, (start, stop, count) or (start, stop, count, "log"); v0 m/s, angle
+    degrees, k s^2/m^2. Returns an xarray.Dataset with coordinates v0, angle, k when xarray
+    is installed (as_xarray=None or True), else a dict of 3-D numpy arrays plus the axes.
+    Raises InvalidInput before any work when a corner of the grid is outside the domain.
+    """
+    axes = {"v0": _axis("v0", v0), "angle": _axis("angle", angle), "k": _axis("k", k)}
+    outs = _core.sweep_grid(axes["v0"], axes["angle"], axes["k"], float(g), _string("model", model), float(step), int(threads))
+    coords = {name: np.asarray(_core.axis_values(a[0], a[1], int(a[2]), bool(a[3]))) for name, a in axes.items()}
+    data = dict(zip(CHARACTERISTICS, outs))
+    if as_xarray is not False:
+        try:
+            import xarray as xr
+        except ImportError:
+            if as_xarray:
+                raise
+        else:
+            ds = xr.Dataset({key: (("v0", "angle", "k"), v, {"units": CHARACTERISTICS[key]}) for key, v in data.items()},
+                            coords=coords, attrs={"model": model, "g": float(g)})
+            return ds
+    data.update(coords)
+    return data
+
+
+def fit(t, x, y, *, g: float = 9.81, fit_height: bool = False) -> dict:
+    """Launch speed, angle and drag (and height) fitted to measured points of one flight by
+    the exact model (Levenberg-Marquardt). t may be None for (x, y) data. Returns {"v0",
+    "angle", "k", "height": (value, sigma) each, "covariance" (3x3 or 4x4, in that order),
+    "residual_rms", "residuals", "points", "iterations", "k_at_bound"}. Raises FitFailure
+    when the data cannot determine the parameters, InvalidInput for non-finite data."""
+    def arr(name, a):
+        if a is None:
+            return np.zeros(0)
+        c = np.ascontiguousarray(_column(name, a, "si")).reshape(-1)
+        return c
+    return _core.fit_one(arr("t", t), arr("x", x), arr("y", y), float(g), bool(fit_height))
+
+
+def air(*, altitude=None, temperature=None, pressure=None, humidity=None, units: str = "si") -> Optional[dict]:
+    """The air of an altitude (m, ISA) or of temperature (deg C) + pressure (Pa) [+ humidity,
+    %]: {"density" kg/m^3, "kinematic_viscosity" m^2/s, "temperature" K, "pressure" Pa}."""
+    texts = _texts(dict(altitude=altitude, temperature=temperature, pressure=pressure, humidity=humidity))
+    if not texts:
+        texts = {"altitude": "0"}
+    return _core.air_one(texts, _string("units", units))
+
+
+def balls() -> list:
+    """The ball presets: the paper's three (kind "paper", k as printed) and the physical ones
+    (kind "physical": mass kg, diameter m, cd; k and vterm at 1.225 kg/m^3, g = 9.81)."""
+    return _core.balls()
+
+
+from . import paper  # noqa: E402  (the paper's tables, after the functions they use)

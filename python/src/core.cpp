@@ -1,0 +1,338 @@
+// midair._core -- the Python extension: a thin layer over the C++ library.
+//
+// Every rule of a throw (drag specification, air, units, heights, domain, messages) is the
+// library's: scalar calls build a midair::ThrowInput of texts (Python's repr of a float,
+// which round-trips, or the user's string with a unit) and call midair::resolve() with
+// Spelling::python, exactly as the CLI does with its options; array calls settle the plan
+// once (midair::plan()) and hand numpy's buffers to midair::solve_throws() with the GIL
+// released. This file only converts between Python objects and the library's types.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "midair/midair.hpp"
+
+namespace py = pybind11;
+using namespace midair;
+
+namespace {
+
+using Texts = std::map<std::string, std::string>;
+
+/// ThrowInput from {canonical name: text}; units "si" | "imperial"; Python spelling.
+ThrowInput input_of(const Texts& texts, const std::string& units) {
+    ThrowInput in;
+    in.spelling = Spelling::python;
+    in.units = parse_unit_system(units, Spelling::python);
+    for (const auto& [name, text] : texts) {
+        ThrowInput::Text* field = input_field(in, name);
+        if (!field) throw invalid_input(name, text, "an argument of midair.solve");
+        *field = text;
+    }
+    return in;
+}
+
+/// a model's or solver's error restated in the user's terms (the CLI's explained())
+template <class F>
+auto explained(const Throw& t, F&& f) {
+    try {
+        return f();
+    } catch (const invalid_input& e) {
+        throw t.explain(e);
+    }
+}
+
+py::dict characteristics_dict(const Characteristics& c) {
+    py::dict d;
+    for (std::size_t i = 0; i < characteristic_table.size(); ++i) {
+        const auto v = value(c, i);
+        d[py::str(std::string(characteristic_table[i].key))] = v ? py::object(py::float_(*v)) : py::object(py::none());
+    }
+    return d;
+}
+
+py::dict launch_dict(const Launch& l) {
+    py::dict d;
+    d["v0"] = l.v0, d["angle"] = l.angle_deg, d["k"] = l.k, d["g"] = l.g, d["height"] = l.height, d["wind"] = l.wind;
+    return d;
+}
+
+py::list warnings_list(const std::vector<Warning>& ws) {
+    py::list out;
+    for (const auto& w : ws) {
+        py::dict d;
+        d["code"] = to_string(w.code), d["quantity"] = w.quantity, d["value"] = w.value;
+        d["limits"] = py::make_tuple(w.limit_low, w.limit_high), d["message"] = w.message;
+        out.append(d);
+    }
+    return out;
+}
+
+/// One throw: the seven characteristics, the resolved launch, the model, the warnings.
+py::dict solve_one(const Texts& texts, const std::string& units, bool check) {
+    const Throw t = resolve(input_of(texts, units));
+    const Characteristics c = explained(t, [&] { return solve(t.launch, t.model, t.options); });
+    py::dict d;
+    d["values"] = characteristics_dict(c);
+    d["launch"] = launch_dict(t.launch);
+    d["model"] = std::string(to_string(t.model));
+    d["drag"] = t.drag.note;
+    d["warnings"] = warnings_list(explained(t, [&] { return validity_warnings(t, check); }));
+    return d;
+}
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// Many throws: texts give the plan (which inputs are given; an array's text is only a
+/// placeholder for messages), columns the numbers (size 1 or n, contiguous float64).
+py::tuple solve_many(const Texts& texts, const std::map<std::string, Array>& columns, std::size_t n, unsigned threads) {
+    const ThrowPlan p = plan(input_of(texts, "si"));
+    ThrowColumns c;
+    std::span<const double>* slots[] = {&c.v0,       &c.angle,    &c.k,    &c.vterm,  &c.mass,           &c.diameter,
+                                        &c.cd,       &c.rho,      &c.altitude, &c.temperature, &c.pressure, &c.humidity,
+                                        &c.g,        &c.height,   &c.landing_height, &c.wind};
+    const char* names[] = {"v0", "angle", "k", "vterm", "mass", "diameter", "cd", "rho", "altitude", "temperature", "pressure", "humidity",
+                           "g", "height", "landing_height", "wind"};
+    for (const auto& [name, a] : columns) {
+        bool found = false;
+        for (std::size_t i = 0; i < std::size(names); ++i)
+            if (name == names[i]) *slots[i] = std::span<const double>(a.data(), std::size_t(a.size())), found = true;
+        if (!found) throw invalid_input(name, "", "a numeric argument of midair.solve");
+    }
+    std::vector<Array> outs;
+    for (int i = 0; i < 7; ++i) outs.emplace_back(py::ssize_t(n));
+    py::array_t<std::uint8_t> status{py::ssize_t(n)};
+    auto span_of = [&](Array& a) { return std::span<double>(a.mutable_data(), n); };
+    BatchOutput o{span_of(outs[0]), span_of(outs[1]), span_of(outs[2]), span_of(outs[3]), span_of(outs[4]), span_of(outs[5]), span_of(outs[6]),
+                  std::span<LaneStatus>(reinterpret_cast<LaneStatus*>(status.mutable_data()), n)};
+    std::size_t done = 0;
+    {
+        py::gil_scoped_release release;
+        done = solve_throws(p, c, n, o, threads);
+    }
+    if (done != n && n != 0) throw std::runtime_error("midair._core.solve_many: column sizes do not match the lane count");
+    py::tuple r(8);
+    for (int i = 0; i < 7; ++i) r[i] = outs[i];
+    r[7] = status;
+    return r;
+}
+
+/// The points of one flight: (formula, column names, 2-D array points x columns).
+py::tuple trajectory_one(const Texts& texts, const std::string& units, int points, const std::string& curve) {
+    const Throw t = resolve(input_of(texts, units));
+    if (curve != "x" && curve != "t")
+        throw invalid_input("curve", curve, "", input_message("curve", curve, "'x' (y(x), formula (5)) or 't' (y(t), formula (9))"));
+    if (curve == "t" && t.model != Model::analytic)
+        throw invalid_input("curve", curve, "", "curve = 't': only for model='analytic'; other models give t, x, y, vx, vy");
+    if (points < 2 || points > 1000000) throw invalid_input("points", std::to_string(points), "", input_message("points", std::to_string(points), "a whole number in [2, 1000000]"));
+    const Trajectory tr = explained(t, [&] { return trajectory(t.launch, t.model, points, curve == "t" ? Curve::t : Curve::x, t.options); });
+    const std::size_t cols = tr.columns.size();
+    py::array_t<double> a({py::ssize_t(tr.points.size()), py::ssize_t(cols)});
+    auto m = a.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < tr.points.size(); ++i)
+        for (std::size_t j = 0; j < cols; ++j) m(py::ssize_t(i), py::ssize_t(j)) = tr.points[i][j];
+    std::vector<std::string> names(tr.columns.begin(), tr.columns.end());
+    return py::make_tuple(tr.formula, names, a);
+}
+
+
+py::dict optimal_one(const Texts& texts, const std::string& units) {
+    const Throw t = resolve(input_of(texts, units), {true, false, true});
+    const Optimum o = explained(t, [&] { return optimal_angle(t.launch, t.model, t.options); });
+    py::dict d;
+    d["angle"] = o.angle, d["range"] = o.range, d["model"] = std::string(to_string(t.model)), d["launch"] = launch_dict(t.launch);
+    return d;
+}
+
+py::dict angles_one(const std::string& range_text, const Texts& texts, const std::string& units) {
+    const Throw t = resolve(input_of(texts, units), {true, false, true});
+    const double range = read_input("range", range_text, t.units(), Spelling::python);
+    const AnglesForRange a = explained(t, [&] { return angles_for_range(range, t.launch, t.model, t.options); });
+    py::dict d;
+    d["reachable"] = a.reachable;
+    d["low"] = a.reachable ? py::object(py::float_(a.low)) : py::object(py::none());
+    d["high"] = a.reachable ? py::object(py::float_(a.high)) : py::object(py::none());
+    d["optimal_angle"] = a.max.angle, d["max_range"] = a.max.range, d["range"] = range;
+    d["model"] = std::string(to_string(t.model)), d["launch"] = launch_dict(t.launch);
+    return d;
+}
+
+py::dict inverse_one(const std::string& range_text, const Texts& texts, const std::string& units) {
+    const Throw t = resolve(input_of(texts, units), {false, false, false});
+    const double range = read_input("range", range_text, t.units(), Spelling::python);
+    const Inverse inv = solve_inverse(t, range);
+    py::dict d;
+    d["solved"] = inv.solved, d["reachable"] = inv.reachable, d["why"] = inv.why;
+    d["v0"] = inv.launch.v0, d["angle"] = inv.launch.angle_deg, d["k"] = inv.launch.k;
+    d["angle_high"] = inv.angle_high ? py::object(py::float_(*inv.angle_high)) : py::object(py::none());
+    d["range"] = inv.reachable ? py::object(py::float_(inv.range)) : py::object(py::none());
+    d["target"] = range, d["model"] = std::string(to_string(t.model));
+    return d;
+}
+
+py::dict fit_one(const Array& t, const Array& x, const Array& y, double g, bool fit_height) {
+    FitOptions opt;
+    opt.g = g;
+    opt.fit_height = fit_height;
+    auto span = [](const Array& a) { return std::span<const double>(a.data(), std::size_t(a.size())); };
+    FitResult r;
+    {
+        py::gil_scoped_release release;
+        r = fit_trajectory(span(t), span(x), span(y), opt);
+    }
+    py::dict d;
+    auto est = [](const Estimate& e) { return py::make_tuple(e.value, e.sigma); };
+    d["v0"] = est(r.v0), d["angle"] = est(r.angle), d["k"] = est(r.k);
+    d["height"] = r.height ? py::object(est(*r.height)) : py::object(py::none());
+    const std::size_t np = r.height ? 4 : 3;
+    py::array_t<double> cov({py::ssize_t(np), py::ssize_t(np)});
+    std::copy(r.covariance.begin(), r.covariance.end(), cov.mutable_data());
+    d["covariance"] = cov;
+    d["residual_rms"] = r.residual_rms, d["residuals"] = py::array_t<double>(py::ssize_t(r.residuals.size()), r.residuals.data());
+    d["points"] = r.points, d["iterations"] = r.iterations, d["k_at_bound"] = r.k_at_bound;
+    return d;
+}
+
+py::object air_one(const Texts& texts, const std::string& units) {
+    const auto air = resolve_air(input_of(texts, units));
+    if (!air) return py::none();
+    py::dict d;
+    d["density"] = air->density, d["kinematic_viscosity"] = air->kinematic_viscosity;
+    d["temperature"] = air->temperature, d["pressure"] = air->pressure;
+    return d;
+}
+
+py::list balls_list() {
+    py::list out;
+    for (const auto& b : ball_presets()) {
+        py::dict d;
+        d["name"] = std::string(b.name), d["kind"] = "paper", d["k"] = b.k, d["vterm"] = b.vterm_nominal, d["note"] = std::string(b.note);
+        d["mass"] = py::none(), d["diameter"] = py::none(), d["cd"] = py::none(), d["source"] = "Chudinov, section 4";
+        out.append(d);
+    }
+    for (const auto& b : balls()) {
+        py::dict d;
+        d["name"] = b.name, d["kind"] = "physical", d["k"] = b.k(standard_air_density, 9.81), d["vterm"] = 1 / std::sqrt(b.k(standard_air_density, 9.81));
+        d["note"] = b.note, d["mass"] = b.mass, d["diameter"] = b.diameter, d["cd"] = b.cd, d["source"] = b.source;
+        out.append(d);
+    }
+    return out;
+}
+
+py::list table1_list() {
+    py::list out;
+    for (const auto& c : paper::table1_comparison()) {
+        py::dict d;
+        d["quantity"] = std::string(c.key), d["symbol"] = std::string(c.symbol), d["unit"] = std::string(c.unit), d["ball"] = std::string(c.ball);
+        d["v0"] = c.v0, d["k"] = c.k, d["angle"] = c.angle;
+        d["printed_numeric"] = std::string(c.printed_numeric), d["printed_analytic"] = std::string(c.printed_analytic);
+        d["exact"] = c.exact, d["analytic"] = c.analytic, d["error_percent"] = c.error_percent, d["numeric_off"] = c.numeric_off;
+        out.append(d);
+    }
+    return out;
+}
+
+py::list table2_list() {
+    py::list out;
+    for (const auto& c : paper::table2_comparison()) {
+        py::dict d;
+        d["ball"] = std::string(c.printed.ball), d["v0"] = c.printed.v0, d["k"] = c.printed.k;
+        d["printed_numeric_angle"] = c.printed.numeric_angle, d["printed_numeric_range"] = c.printed.numeric_range;
+        d["printed_analytic_angle"] = c.printed.analytic_angle, d["printed_analytic_range"] = c.printed.analytic_range;
+        d["exact_angle"] = c.exact.angle, d["exact_range"] = c.exact.range, d["analytic_angle"] = c.analytic.angle, d["analytic_range"] = c.analytic.range;
+        d["angle_error_percent"] = c.angle_error_percent, d["range_error_percent"] = c.range_error_percent;
+        out.append(d);
+    }
+    return out;
+}
+
+/// A grid v0 x angle x k: 3-D arrays of the seven characteristics (x_as +inf for k = 0).
+py::tuple sweep_grid(const std::vector<double>& v0, const std::vector<double>& angle, const std::vector<double>& k, double g,
+                     const std::string& model, double step, unsigned threads) {
+    auto axis = [](const std::vector<double>& a) {  // start, stop, count, log
+        Axis x;
+        x.start = a.at(0), x.stop = a.at(1), x.count = int(a.at(2)), x.log = a.at(3) != 0;
+        return x;
+    };
+    SweepSpec spec;
+    spec.v0 = axis(v0), spec.angle = axis(angle), spec.k = axis(k), spec.g = g;
+    ThrowInput in;
+    in.spelling = Spelling::python;
+    in.model = model;
+    in.step = format_value(step);
+    const ThrowPlan p = plan(in, {false, false, false});
+    spec.model = p.model, spec.options = p.options;
+    const std::size_t n = spec.size();
+    std::vector<Array> outs;
+    for (int i = 0; i < 7; ++i) outs.emplace_back(std::vector<py::ssize_t>{spec.v0.count, spec.angle.count, spec.k.count});
+    std::vector<double*> ptr;
+    for (auto& a : outs) ptr.push_back(a.mutable_data());
+    {
+        py::gil_scoped_release release;
+        std::size_t at = 0;
+        sweep(spec, threads, [&](std::span<const SweepPoint> block) {
+            for (const auto& pt : block) {
+                for (std::size_t j = 0; j < 7; ++j) ptr[j][at] = value(pt.result, j).value_or(std::numeric_limits<double>::infinity());
+                ++at;
+            }
+            return true;
+        });
+        (void)n;
+    }
+    py::tuple r(7);
+    for (int i = 0; i < 7; ++i) r[i] = outs[i];
+    return r;
+}
+
+std::vector<double> axis_values(double start, double stop, int count, bool log) {
+    Axis a;
+    a.start = start, a.stop = stop, a.count = count, a.log = log;
+    std::vector<double> v(std::size_t(std::max(count, 0)));
+    for (int i = 0; i < count; ++i) v[std::size_t(i)] = a.at(i);
+    return v;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+    m.doc() = "midair's C++ library (use the midair package, not this module)";
+    static py::exception<invalid_input> invalid(m, "InvalidInput", PyExc_ValueError);
+    static py::exception<fit_failure> fit_failed(m, "FitFailure", PyExc_RuntimeError);
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const invalid_input& e) {
+            PyErr_SetString(invalid.ptr(), e.what());
+        } catch (const fit_failure& e) {
+            PyErr_SetString(fit_failed.ptr(), e.what());
+        }
+    });
+    m.def("solve_one", &solve_one);
+    m.def("solve_many", &solve_many);
+    m.def("trajectory_one", &trajectory_one);
+    m.def("optimal_one", &optimal_one);
+    m.def("angles_one", &angles_one);
+    m.def("inverse_one", &inverse_one);
+    m.def("fit_one", &fit_one);
+    m.def("air_one", &air_one);
+    m.def("balls", &balls_list);
+    m.def("table1", &table1_list);
+    m.def("table2", &table2_list);
+    m.def("sweep_grid", &sweep_grid);
+    m.def("axis_values", &axis_values);
+    m.def("parse_input", [](const std::string& name, const std::string& text, const std::string& units) {
+        return parse_input(name, text, parse_unit_system(units, Spelling::python), Spelling::python);
+    });
+    m.def("input_range", [](const std::string& name) { return std::string(input_range(name)); });
+    m.def("batch_isa", [] { return std::string(to_string(batch_isa())); });
+    m.def("set_batch_isa", [](const std::string& isa) {
+        const SimdIsa want = isa == "avx512" ? SimdIsa::avx512 : isa == "avx2" ? SimdIsa::avx2 : isa == "sse2" ? SimdIsa::sse2 : SimdIsa::scalar;
+        return std::string(to_string(set_batch_isa(want)));
+    });
+    m.attr("version") = MIDAIR_VERSION;
+}
