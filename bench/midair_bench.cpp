@@ -129,7 +129,7 @@ BENCHMARK(BM_analytic_batch)
     ->ArgNames({"isa", "threads", "n"})
     ->Args({0, 1, 4096})->Args({1, 1, 4096})->Args({2, 1, 4096})->Args({3, 1, 4096})  // per instruction set, one thread
     ->Args({3, 2, 16384})->Args({3, 2, 65536})                                         // all threads
-    ->Args({3, 1, 8})->Args({3, 1, 64})->Args({3, 1, 512})->Args({3, 1, 16384})->Args({3, 1, 65536})  // batch size
+    ->Args({3, 1, 8})->Args({3, 1, 64})->Args({3, 1, 512})->Args({3, 1, 16384})->Args({3, 1, 65536})->Args({3, 1, 1 << 20})  // batch size (2^20: the Python benchmark's 10^6)
     ->UseRealTime();
 BENCHMARK(BM_exact_scalar)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_rk4_scalar_step_1ms)->Unit(benchmark::kMicrosecond);

@@ -248,7 +248,13 @@ def optimal(v0, *, k=None, vterm=None, ball=None, mass=None, diameter=None, cd=N
             temperature=None, pressure=None, humidity=None, g=None, height=None, landing_height=None, wind=None,
             model: str = "analytic", step=None, units: str = "si") -> dict:
     """The launch angle of maximum range (degrees) and that range (m): Table 2.
-    Returns {"angle", "range", "model", "launch"}."""
+
+    v0 launch speed, m/s; drag (k s^2/m^2, vterm m/s, ball, mass kg + diameter m + cd), air,
+    g m/s^2, heights m, wind m/s, model and units as in midair.solve.
+    Returns {"angle", "range", "model", "launch"}.
+
+    >>> midair.optimal(55, ball="baseball")["angle"]     # Table 2: 38.7 deg (analytic)
+    """
     args = _throw_args(v0, None, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure,
                        humidity, g, height, landing_height, wind, model, step)
     return _core.optimal_one(_texts(args), _string("units", units))
@@ -258,6 +264,8 @@ def angles(range, v0, *, k=None, vterm=None, ball=None, mass=None, diameter=None
            altitude=None, temperature=None, pressure=None, humidity=None, g=None, height=None,
            landing_height=None, wind=None, model: str = "analytic", step=None, units: str = "si") -> dict:
     """Both launch angles (degrees) that give the range (m) at this speed and drag (Figure 4).
+
+    range m; v0 launch speed, m/s; drag, air, g, heights, wind, model, units as in midair.solve.
     Returns {"reachable", "low", "high" (None when unreachable), "optimal_angle", "max_range", ...}."""
     args = _throw_args(v0, None, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure,
                        humidity, g, height, landing_height, wind, model, step)
@@ -267,7 +275,7 @@ def angles(range, v0, *, k=None, vterm=None, ball=None, mass=None, diameter=None
 def inverse(range, *, v0=None, angle=None, k=None, vterm=None, ball=None, mass=None, diameter=None, cd=None,
             rho=None, altitude=None, temperature=None, pressure=None, humidity=None, g=None, height=None,
             landing_height=None, wind=None, model: str = "analytic", step=None, units: str = "si") -> dict:
-    """The speed (m/s), angle (degrees) or drag k (s^2/m^2) that gives the range (m): give
+    """The speed v0 (m/s), angle (degrees) or drag k (s^2/m^2) that gives the range (m): give
     exactly two of v0, angle and a drag option. Returns {"solved", "reachable", "why", "v0",
     "angle", "angle_high", "k", "range" (the check), "target", "model"}."""
     args = _throw_args(v0, angle, k, vterm, ball, mass, diameter, cd, rho, altitude, temperature, pressure,

@@ -251,3 +251,15 @@ def test_batch_releases_the_gil():
     assert done["t"] > 0.05
     assert gap < 0.5 * done["t"], (gap, done["t"])
     assert ticks > 1000
+
+
+def test_stubs_match_the_signatures():
+    # __init__.pyi is what editors complete: every public function's parameters as in the code
+    import ast
+    import inspect
+    from pathlib import Path
+    stub = ast.parse((Path(midair.__file__).parent / "__init__.pyi").read_text())
+    stubbed = {f.name: [a.arg for a in f.args.args + f.args.kwonlyargs] for f in stub.body if isinstance(f, ast.FunctionDef)}
+    for name in ("solve", "trajectory", "optimal", "angles", "inverse", "sweep", "fit", "air", "balls"):
+        assert stubbed[name] == list(inspect.signature(getattr(midair, name)).parameters), name
+        assert "m/s" in (getattr(midair, name).__doc__ or "") or name in ("balls", "air", "sweep", "fit"), name

@@ -1,0 +1,139 @@
+#!/usr/bin/python3
+"""Python-side benchmarks, side by side in one run (docs/performance.md has the table):
+
+  1. 10^6 analytic launches from numpy arrays through midair.solve (one thread) against the
+     C++ batch path itself (Google Benchmark's BM_analytic_batch, one thread, this run);
+  2. the same launches by a direct numpy transcription of formulas (4)-(8), as a user would
+     write it (its digits are compared with midair's exact-to-the-formulas values);
+  3. scipy.integrate.solve_ivp (DOP853, rtol 1e-10, events for the apex and the landing)
+     against midair's exact model, per launch;
+  4. the overhead of one scalar call from Python.
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py --bench build/midair-bench
+Timings are medians of repeats (time.perf_counter); nothing here asserts a time.
+"""
+import argparse
+import json
+import subprocess
+import time
+
+import numpy as np
+
+import midair
+
+
+def median_time(f, repeats):
+    ts = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        f()
+        ts.append(time.perf_counter() - t0)
+    return float(np.median(ts))
+
+
+def launches(n, seed=1):
+    rng = np.random.default_rng(seed)
+    return rng.uniform(5, 80, n), rng.uniform(5, 85, n), rng.uniform(1e-4, 0.03, n)
+
+
+def numpy_formulas(v0, deg, k, g=9.81):
+    """Formulas (4)-(8) transcribed to numpy as printed (the paper's real branches by the
+    sign of b^2: arctan or artanh), what a user would write without midair."""
+    th0 = np.radians(deg)
+
+    def arctan_over(b2, z):
+        pos, neg = np.sqrt(np.where(b2 > 0, b2, 1)), np.sqrt(np.where(b2 < 0, -b2, 1))
+        return np.where(b2 > 0, np.arctan(pos * z) / pos, np.where(b2 < 0, np.arctanh(neg * z) / neg, z))
+
+    def f_of(t):
+        return np.sin(t) / np.cos(t) ** 2 + np.log(np.tan(t / 2 + np.pi / 4))
+
+    p = k * v0 ** 2
+    a1 = 2 / np.tan(th0) * np.log(np.tan(th0 / 2 + np.pi / 4))
+    a2 = 1 / np.sin(th0) - a1 / np.tan(th0) / 2
+    b1 = (1 + p * np.sin(th0)) / (a1 * p * np.cos(th0) ** 2) + np.tan(th0) / 2
+    b2 = a2 / a1
+    lam1 = np.sqrt(1 - np.tan(th0) / b1 * (1 + b2 * np.tan(th0)))
+    xa = 2 / (g * k * a1) * arctan_over(-1 - 4 * b1 * b2, 1 / (2 * b1 / np.tan(th0) - 1))
+    H = -np.log(lam1) / (g * k * a2) - xa / (2 * b2)
+    ta = 1 / (g * np.sqrt(k * a2)) * np.arccos((1 + 2 * b2 * np.tan(th0) + 4 * b1 * b2 * lam1) / (1 + 4 * b1 * b2))
+    th1 = th0 / 2 + np.pi / 4
+    x1 = xa + 2 / (g * k * a1) * arctan_over(-1 + 4 * b1 * b2, 1 / (1 + 2 * b1 / np.tan(th1)))
+    y1 = H + (x1 - xa) / (2 * b2) - 1 / (2 * g * k * a2) * np.log(np.abs((b1 + np.tan(th1) + b2 * np.tan(th1) ** 2) / b1))
+    L = x1 * (1 + (xa / x1 - 1) ** 2 / (H / y1 - 1))
+    T = 2 * np.sqrt(2 * H / g)
+    thd = -np.degrees(np.arctan(H * L / (L - xa) ** 2))
+    return L, xa, H, T, ta, thd
+
+
+def solve_ivp_launch(v0, deg, k, g=9.81):
+    from scipy.integrate import solve_ivp
+    th = np.radians(deg)
+
+    def rhs(_, s):
+        vx, vy = s[2], s[3]
+        v = np.hypot(vx, vy)
+        return [vx, vy, -g * k * v * vx, -g - g * k * v * vy]
+
+    def apex(_, s):
+        return s[3]
+    apex.direction = -1
+
+    def land(t, s):
+        return s[1] if t > 0 else 1.0
+    land.terminal, land.direction = True, -1
+    r = solve_ivp(rhs, (0, 10 * v0 / g + 10), [0, 0, v0 * np.cos(th), v0 * np.sin(th)], method="DOP853", rtol=1e-10, atol=1e-12,
+                  events=(apex, land))
+    return r.y_events[1][0][0], r.t_events[1][0]  # range, flight time
+
+
+def cxx_batch_ns(bench):
+    """ns per launch of the C++ batch, one thread, 2^20 lanes, the best instruction set."""
+    out = subprocess.run([bench, "--benchmark_filter=^BM_analytic_batch/isa:3/threads:1/n:1048576/real_time$",
+                          "--benchmark_format=json", "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"],
+                         capture_output=True, text=True, check=True)
+    rows = json.loads(out.stdout)["benchmarks"]
+    med = next(r for r in rows if r.get("aggregate_name") == "median")
+    return 1e9 / med["items_per_second"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bench", default="build/midair-bench", help="the Google Benchmark binary (C++ batch side)")
+    ap.add_argument("--n", type=int, default=10 ** 6)
+    args = ap.parse_args()
+
+    v0, deg, k = launches(args.n)
+    rows = []
+    cxx = cxx_batch_ns(args.bench)
+    py = median_time(lambda: midair.solve(v0, deg, k=k, threads=1), 5) / args.n * 1e9
+    rows.append(("10^6 analytic launches, midair.solve (numpy arrays, 1 thread)", py, f"{py / cxx:.2f}x the C++ batch"))
+    rows.append(("the same in C++: solve_batch (BM_analytic_batch, 1 thread)", cxx, "1"))
+    with np.errstate(all="ignore"):
+        npy = median_time(lambda: numpy_formulas(v0, deg, k), 5) / args.n * 1e9
+        L_np = numpy_formulas(v0, deg, k)[0]
+    r = midair.solve(v0, deg, k=k, threads=1)
+    rel = np.abs(L_np - r.range) / r.range
+    rows.append(("numpy transcription of (4)-(8), same launches", npy,
+                 f"midair {npy / py:.1f}x faster; its L differs from midair's by up to {np.nanmax(rel):.1e} (median {np.nanmedian(rel):.1e}), "
+                 f"{int(np.count_nonzero(~np.isfinite(L_np)))} NaN"))
+    m = 40
+    t_ivp = median_time(lambda: [solve_ivp_launch(v0[i], deg[i], k[i]) for i in range(m)], 3) / m * 1e9
+    n_ex = 20000
+    t_ex = median_time(lambda: midair.solve(v0[:n_ex], deg[:n_ex], k=k[:n_ex], model="exact", threads=1), 3) / n_ex * 1e9
+    Ls = np.array([solve_ivp_launch(v0[i], deg[i], k[i])[0] for i in range(m)])
+    dev = np.max(np.abs(Ls - midair.solve(v0[:m], deg[:m], k=k[:m], model="exact").range) / Ls)
+    rows.append(("scipy solve_ivp DOP853 rtol 1e-10 + events, per launch", t_ivp,
+                 f"midair exact {t_ivp / t_ex:.0f}x faster; L agrees to {dev:.1e}"))
+    rows.append(("midair exact model, numpy arrays, 1 thread", t_ex, ""))
+    t_one = median_time(lambda: [midair.solve(30.0, 45.0, k=0.001) for _ in range(20000)], 5) / 20000 * 1e9
+    rows.append(("one scalar call midair.solve(30.0, 45.0, k=0.001)", t_one, f"{t_one / 1000:.1f} us per call"))
+
+    print(f"isa {midair._core.batch_isa()}, n = {args.n}\n")
+    print("| what | ns per launch | compared |\n|---|---:|---|")
+    for what, ns, note in rows:
+        print(f"| {what} | {ns:.1f} | {note} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,89 @@
+# Type stubs of midair (editors complete these; the docstrings are in __init__.py).
+from typing import Any, Literal, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from . import paper as paper
+
+__version__: str
+CHARACTERISTICS: dict[str, str]
+OK: int
+INVALID: int
+
+class InvalidInput(ValueError): ...
+class FitFailure(RuntimeError): ...
+
+Number = Union[float, int, np.floating, np.integer]
+Value = Union[Number, str]                        # a number, or a string with a unit ("30 mph")
+ArrayValue = Union[Value, npt.ArrayLike]          # arrays broadcast like numpy
+Model = Literal["analytic", "exact", "rk4", "parabolic"]
+Units = Literal["si", "imperial"]
+Axis = Union[Number, tuple[Number, Number, int], tuple[Number, Number, int, Literal["log"]]]
+
+class Result:
+    range: Any          # L, m: float (scalar call) or ndarray (array call)
+    apex_x: Any         # x_a, m
+    max_height: Any     # H, m
+    flight_time: Any    # T, s
+    ascent_time: Any    # t_a, s
+    impact_angle: Any   # theta_d, degrees
+    asymptote_x: Any    # x_as, m (None / inf: none)
+    status: Optional[np.ndarray]   # array calls: 0 ok, 1 invalid lane
+    launch: Optional[dict[str, float]]
+    model: Optional[str]
+    drag: str
+    warnings: list[dict[str, Any]]
+    def as_dict(self) -> dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+class Trajectory:
+    formula: str
+    columns: tuple[str, ...]
+    points: np.ndarray
+    result: Result
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    vx: np.ndarray
+    vy: np.ndarray
+    def as_dict(self) -> dict[str, np.ndarray]: ...
+    def to_pandas(self) -> Any: ...
+
+def solve(v0: ArrayValue, angle: ArrayValue, *, k: Optional[ArrayValue] = ..., vterm: Optional[ArrayValue] = ...,
+          ball: Optional[str] = ..., mass: Optional[ArrayValue] = ..., diameter: Optional[ArrayValue] = ...,
+          cd: Optional[ArrayValue] = ..., rho: Optional[ArrayValue] = ..., altitude: Optional[ArrayValue] = ...,
+          temperature: Optional[ArrayValue] = ..., pressure: Optional[ArrayValue] = ..., humidity: Optional[ArrayValue] = ...,
+          g: Optional[ArrayValue] = ..., height: Optional[ArrayValue] = ..., landing_height: Optional[ArrayValue] = ...,
+          wind: Optional[ArrayValue] = ..., model: Model = ..., step: Optional[Value] = ..., units: Units = ...,
+          check: bool = ..., threads: int = ...) -> Result: ...
+def trajectory(v0: Value, angle: Value, *, k: Optional[Value] = ..., vterm: Optional[Value] = ..., ball: Optional[str] = ...,
+               mass: Optional[Value] = ..., diameter: Optional[Value] = ..., cd: Optional[Value] = ..., rho: Optional[Value] = ...,
+               altitude: Optional[Value] = ..., temperature: Optional[Value] = ..., pressure: Optional[Value] = ...,
+               humidity: Optional[Value] = ..., g: Optional[Value] = ..., height: Optional[Value] = ...,
+               landing_height: Optional[Value] = ..., wind: Optional[Value] = ..., model: Model = ..., step: Optional[Value] = ...,
+               units: Units = ..., points: int = ..., curve: Literal["x", "t"] = ...) -> Trajectory: ...
+def optimal(v0: Value, *, k: Optional[Value] = ..., vterm: Optional[Value] = ..., ball: Optional[str] = ...,
+            mass: Optional[Value] = ..., diameter: Optional[Value] = ..., cd: Optional[Value] = ..., rho: Optional[Value] = ...,
+            altitude: Optional[Value] = ..., temperature: Optional[Value] = ..., pressure: Optional[Value] = ...,
+            humidity: Optional[Value] = ..., g: Optional[Value] = ..., height: Optional[Value] = ...,
+            landing_height: Optional[Value] = ..., wind: Optional[Value] = ..., model: Model = ..., step: Optional[Value] = ...,
+            units: Units = ...) -> dict[str, Any]: ...
+def angles(range: Value, v0: Value, *, k: Optional[Value] = ..., vterm: Optional[Value] = ..., ball: Optional[str] = ...,
+           mass: Optional[Value] = ..., diameter: Optional[Value] = ..., cd: Optional[Value] = ..., rho: Optional[Value] = ...,
+           altitude: Optional[Value] = ..., temperature: Optional[Value] = ..., pressure: Optional[Value] = ...,
+           humidity: Optional[Value] = ..., g: Optional[Value] = ..., height: Optional[Value] = ...,
+           landing_height: Optional[Value] = ..., wind: Optional[Value] = ..., model: Model = ..., step: Optional[Value] = ...,
+           units: Units = ...) -> dict[str, Any]: ...
+def inverse(range: Value, *, v0: Optional[Value] = ..., angle: Optional[Value] = ..., k: Optional[Value] = ...,
+            vterm: Optional[Value] = ..., ball: Optional[str] = ..., mass: Optional[Value] = ..., diameter: Optional[Value] = ...,
+            cd: Optional[Value] = ..., rho: Optional[Value] = ..., altitude: Optional[Value] = ..., temperature: Optional[Value] = ...,
+            pressure: Optional[Value] = ..., humidity: Optional[Value] = ..., g: Optional[Value] = ..., height: Optional[Value] = ...,
+            landing_height: Optional[Value] = ..., wind: Optional[Value] = ..., model: Model = ..., step: Optional[Value] = ...,
+            units: Units = ...) -> dict[str, Any]: ...
+def sweep(v0: Axis, angle: Axis, k: Axis, *, g: float = ..., model: Model = ..., step: float = ..., threads: int = ...,
+          as_xarray: Optional[bool] = ...) -> Any: ...
+def fit(t: Optional[npt.ArrayLike], x: npt.ArrayLike, y: npt.ArrayLike, *, g: float = ..., fit_height: bool = ...) -> dict[str, Any]: ...
+def air(*, altitude: Optional[Value] = ..., temperature: Optional[Value] = ..., pressure: Optional[Value] = ...,
+        humidity: Optional[Value] = ..., units: Units = ...) -> Optional[dict[str, float]]: ...
+def balls() -> list[dict[str, Any]]: ...
