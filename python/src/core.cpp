@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -267,7 +268,6 @@ py::tuple sweep_grid(const std::vector<double>& v0, const std::vector<double>& a
     in.step = format_value(step);
     const ThrowPlan p = plan(in, {false, false, false});
     spec.model = p.model, spec.options = p.options;
-    const std::size_t n = spec.size();
     std::vector<Array> outs;
     for (int i = 0; i < 7; ++i) outs.emplace_back(std::vector<py::ssize_t>{spec.v0.count, spec.angle.count, spec.k.count});
     std::vector<double*> ptr;
@@ -282,7 +282,6 @@ py::tuple sweep_grid(const std::vector<double>& v0, const std::vector<double>& a
             }
             return true;
         });
-        (void)n;
     }
     py::tuple r(7);
     for (int i = 0; i < 7; ++i) r[i] = outs[i];
