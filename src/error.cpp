@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "parse_double.hpp"
+
 namespace midair {
 
 invalid_input::invalid_input(std::string parameter, std::string value, std::string valid_range)
@@ -23,7 +25,7 @@ invalid_input::invalid_input(std::string parameter, std::string value, std::stri
 std::string input_message(std::string_view name, std::string_view value, std::string_view valid_range) {
     // a plain number (as from_chars reads it) is shown bare, anything else quoted
     double v = 0;
-    auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+    auto [ptr, ec] = detail::parse_double(value.data(), value.data() + value.size(), v);
     const bool plain = !value.empty() && ec == std::errc() && ptr == value.data() + value.size();
     return plain || value == "nan" || value == "inf" || value == "-inf" ? fmt::format("{} = {}: must be {}", name, value, valid_range)
                                                                           : fmt::format("{} = '{}': must be {}", name, value, valid_range);

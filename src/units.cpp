@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "midair/error.hpp"
+#include "parse_double.hpp"
 
 namespace midair {
 namespace {
@@ -93,7 +94,7 @@ double parse_quantity(std::string_view text, Dimension d, UnitSystem s, std::str
     double v = 0;
     // from_chars reads neither a leading '+' nor spaces; accept the '+' people type
     std::string_view num = t.front() == '+' && t.size() > 1 && t[1] != '-' && t[1] != '+' ? t.substr(1) : t;
-    auto [ptr, ec] = std::from_chars(num.data(), num.data() + num.size(), v);
+    auto [ptr, ec] = detail::parse_double(num.data(), num.data() + num.size(), v);
     if (ptr == num.data() || (ec != std::errc() && ec != std::errc::result_out_of_range)) fail(canonical, text, "not a number", range, sp);
     if (ec == std::errc::result_out_of_range)  // 1e999 or 1e-999: beyond a double
         fail(canonical, text, "beyond the range of a double", range, sp);

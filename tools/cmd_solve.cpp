@@ -14,13 +14,7 @@ std::string run_solve(const Throw& t, const std::string& format, bool check, Con
     const auto c = solve(t.launch, t.model, t.options);
     const auto warnings = validity_warnings(t, check);
     const UnitSystem u = t.units();
-    if (format == "json") {
-        json j = characteristics_json(c, u);
-        j["input"] = input_json(t.launch, u);
-        j["units"] = units_json(u);
-        j["warnings"] = warnings_json(warnings);
-        return j.dump(2) + "\n";
-    }
+    if (format == "json") return solve_json(t, c, warnings).dump(2) + "\n";
     for (const auto& w : warnings) ctx.err << ctx.name << ": warning: " << w.message << "\n";
     std::string out = fmt::format("model: {}\ninput: {}\n\n", describe(t.model, t.launch), input_line(t));
     for (std::size_t i = 0; i < characteristic_table.size(); ++i) {

@@ -138,6 +138,15 @@ std::string input_line(const Throw& t) {
                        unit_name(Dimension::speed, u), l.angle_deg, l.k, note, l.g, where);
 }
 
+json solve_json(const Throw& t, const Characteristics& c, const std::vector<Warning>& warnings) {
+    const UnitSystem u = t.units();
+    json j = characteristics_json(c, u);
+    j["input"] = input_json(t.launch, u);
+    j["units"] = units_json(u);
+    j["warnings"] = warnings_json(warnings);
+    return j;
+}
+
 json warnings_json(const std::vector<Warning>& w) {
     json a = json::array();
     for (const auto& x : w) a.push_back(x.message);

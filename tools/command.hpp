@@ -126,5 +126,8 @@ const char* unit_of(std::size_t i, UnitSystem u);
 std::string input_line(const Throw& t);
 /// Warnings as the JSON "warnings" array (their messages).
 json warnings_json(const std::vector<Warning>& w);
+/// The output of `midair solve --format json`: the characteristics c of throw t, its input,
+/// units and warnings (the web page's midair.solve() returns the same object).
+json solve_json(const Throw& t, const Characteristics& c, const std::vector<Warning>& warnings);
 
 }  // namespace midair::cli

@@ -1,0 +1,268 @@
+// midair.js -- the library for the browser (emscripten, embind): a thin layer that turns
+// JSON requests into library calls and library results into JSON. No rule of a throw and no
+// formula here: inputs are texts resolved by midair::resolve() (drag, air, units, heights,
+// domain, messages), results are the library's, and the JSON is the CLI's own
+// (tools/command.hpp), so `midair.solve()` on the page returns what `midair solve --format
+// json` prints.
+//
+//   run(args)       the whole command line in process: {status, out, err}
+//   solve(request)  {inputs as in midair solve, by canonical name ("landing_height")} ->
+//                   the object of `midair solve --format json`
+//   explore(request) everything the explorer page draws for one throw, in one call
+//
+// Requests and answers are JSON texts; an error is {"error": {"field", "message"}} where
+// field is the canonical name of the input the library names (the page shows the message
+// next to that field) and message is the library's one line.
+#include <emscripten/bind.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "command.hpp"
+#include "midair/midair.hpp"
+
+using namespace midair;
+using json = nlohmann::ordered_json;
+
+namespace {
+
+/// A request's value as text: strings as typed, numbers in their shortest round-trip form
+/// (what a user would type for them), so that resolve() reads every input one way.
+std::optional<std::string> text_of(const json& v) {
+    if (v.is_null()) return std::nullopt;
+    if (v.is_string()) return v.get<std::string>();
+    if (v.is_number()) return format_value(v.get<double>());
+    if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+    return v.dump();
+}
+
+struct Request {
+    ThrowInput input;
+    json raw;
+};
+
+/// ThrowInput from {"v0": 55, "ball": "baseball", ..., "units": "si"}: every key but the
+/// ones the caller takes out (`extra`) must be an input of midair::ThrowInput.
+Request request_of(const std::string& text, std::initializer_list<const char*> extra) {
+    Request r;
+    try {
+        r.raw = json::parse(text);
+    } catch (const json::exception& e) {
+        throw invalid_input("request", "", "a JSON object", std::string("request: not JSON: ") + e.what());
+    }
+    if (!r.raw.is_object()) throw invalid_input("request", "", "a JSON object", "request: must be a JSON object");
+    r.input.spelling = Spelling::python;  // names as the page's fields are keyed: "landing_height"
+    for (auto it = r.raw.begin(); it != r.raw.end(); ++it) {
+        const std::string& key = it.key();
+        bool skip = key == "units";
+        for (const char* e : extra) skip = skip || key == e;
+        if (skip) continue;
+        ThrowInput::Text* field = input_field(r.input, key);
+        if (!field) throw invalid_input(key, it.value().dump(), "an input of a throw", key + ": not an input of a throw");
+        *field = text_of(it.value());
+    }
+    if (r.raw.contains("units")) r.input.units = parse_unit_system(text_of(r.raw["units"]).value_or(""), Spelling::python);
+    return r;
+}
+
+json error_json(const invalid_input& e) { return json{{"error", {{"field", e.parameter()}, {"message", e.what()}}}}; }
+
+/// Runs f, turning the library's invalid_input (restated in the throw's terms when a throw
+/// is known) into the error object.
+template <class F>
+std::string answer(F&& f) {
+    try {
+        return f().dump();
+    } catch (const invalid_input& e) {
+        return error_json(e).dump();
+    } catch (const std::exception& e) {  // a bug, not bad input: say so rather than go blank
+        return json{{"error", {{"field", ""}, {"message", std::string("internal error: ") + e.what()}}}}.dump();
+    }
+}
+
+std::string solve_request(const std::string& text) {
+    return answer([&] {
+        Request r = request_of(text, {"check"});
+        const bool check = r.raw.value("check", false);
+        const Throw t = resolve(r.input);
+        try {
+            const Characteristics c = solve(t.launch, t.model, t.options);
+            return cli::solve_json(t, c, validity_warnings(t, check));
+        } catch (const invalid_input& e) {
+            throw t.explain(e);
+        }
+    });
+}
+
+/// The models the page draws, in its order.
+constexpr Model page_models[] = {Model::analytic, Model::exact, Model::parabolic};
+
+/// Whether the paper's formulas take this launch (they assume no launch height and no wind).
+bool formulas_apply(const Launch& l) { return l.height == 0 && l.wind == 0; }
+
+json trajectory_json(const Launch& l, Model m, int points, Curve curve, UnitSystem u) {
+    const Trajectory tr = trajectory(l, m, points, curve);
+    json cols = json::array();
+    for (auto c : tr.columns) cols.push_back(std::string(c));
+    // one array per column (what a plotting library takes), in display units
+    json columns = json::object();
+    for (std::size_t i = 0; i < tr.columns.size(); ++i) {
+        const std::string_view c = tr.columns[i];
+        json a = json::array();
+        for (const auto& row : tr.points) {
+            double v = row[i];
+            if (c == "x" || c == "y") v = to_display(v, Dimension::length, u);
+            else if (c == "vx" || c == "vy") v = velocity_to_display(v, u);
+            a.push_back(v);
+        }
+        columns[std::string(c)] = a;
+    }
+    return json{{"formula", tr.formula}, {"columns", cols}, {"values", columns}};
+}
+
+/// L(theta0) at `n` angles evenly spaced over (0, 90) deg (ends excluded: the domain is
+/// 0 < theta0 <= 90 and a vertical throw has L = 0), each model on the batch path.
+json range_curve_json(const Launch& l, int n, UnitSystem u) {
+    std::vector<double> angle(n), v0(n, l.v0), k(n, l.k), g(n, l.g), height(n, l.height), wind(n, l.wind);
+    for (int i = 0; i < n; ++i) angle[i] = 90.0 * (i + 1) / (n + 1);
+    json j{{"angle", angle}};
+    std::vector<double> out(7 * std::size_t(n));
+    std::vector<LaneStatus> status(n);
+    for (Model m : page_models) {
+        if (m == Model::analytic && !formulas_apply(l)) {
+            j[std::string(to_string(m))] = nullptr;
+            continue;
+        }
+        BatchInput in{v0, angle, k, l.g, g, height, wind};
+        auto col = [&](int c) { return std::span<double>(out.data() + std::size_t(c) * n, n); };
+        BatchOutput o{col(0), col(1), col(2), col(3), col(4), col(5), col(6), status};
+        solve_batch(in, o, m, 1);
+        json a = json::array();
+        for (int i = 0; i < n; ++i)
+            a.push_back(status[i] == LaneStatus::ok ? json(to_display(out[i], Dimension::length, u)) : json(nullptr));
+        j[std::string(to_string(m))] = a;
+    }
+    return j;
+}
+
+std::string explore_request(const std::string& text) {
+    return answer([&] {
+        Request r = request_of(text, {"points", "angles", "target"});
+        r.input.model.reset();  // every model is drawn
+        const Throw t = resolve(r.input);
+        const UnitSystem u = t.units();
+        const int points = std::clamp(r.raw.value("points", 201), 2, 5001);
+        const int angles = std::clamp(r.raw.value("angles", 181), 3, 2001);
+        try {
+            const Launch& l = t.launch;
+            json models = json::object(), optimal = json::object(), trajectories = json::object();
+            std::optional<Characteristics> analytic, exact;
+            for (Model m : page_models) {
+                const std::string name(to_string(m));
+                if (m == Model::analytic && !formulas_apply(l)) {
+                    models[name] = nullptr;
+                    optimal[name] = nullptr;
+                    trajectories[name] = nullptr;
+                    continue;
+                }
+                const Characteristics c = solve(l, m, t.options);
+                if (m == Model::analytic) analytic = c;
+                if (m == Model::exact) exact = c;
+                models[name] = cli::characteristics_json(c, u);
+                const Optimum o = optimal_angle(l, m, t.options);
+                optimal[name] = json{{"angle", o.angle}, {"range", to_display(o.range, Dimension::length, u)}};
+                json tr = trajectory_json(l, m, points, Curve::x, u);
+                if (m == Model::analytic) tr["by_time"] = trajectory_json(l, m, points, Curve::t, u);
+                trajectories[name] = tr;
+            }
+            // the formulas' error against exact, per characteristic (as midair compare)
+            json err = nullptr;
+            if (analytic && exact) {
+                err = json::object();
+                for (std::size_t i = 0; i < characteristic_table.size(); ++i) {
+                    const auto va = value(*analytic, i), ve = value(*exact, i);
+                    json e = nullptr;
+                    if (va && ve && *ve != 0) e = 100 * (*va - *ve) / std::fabs(*ve);
+                    else if (va && ve && *va == *ve) e = 0.0;
+                    err[std::string(characteristic_table[i].key)] = e;
+                }
+            }
+            json target = nullptr;
+            if (r.raw.contains("target") && !r.raw["target"].is_null()) {
+                const double range = read_input("range", text_of(r.raw["target"]).value(), u, Spelling::python);
+                target = json{{"range", to_display(range, Dimension::length, u)}};
+                for (Model m : page_models) {
+                    if (m == Model::analytic && !formulas_apply(l)) {
+                        target[std::string(to_string(m))] = nullptr;
+                        continue;
+                    }
+                    const AnglesForRange a = angles_for_range(range, l, m, t.options);
+                    target[std::string(to_string(m))] =
+                        a.reachable ? json{{"reachable", true}, {"low", a.low}, {"high", a.high}} : json{{"reachable", false}};
+                }
+            }
+            return json{{"input", cli::input_json(l, u)},
+                        {"units", cli::units_json(u)},
+                        {"input_line", cli::input_line(t)},
+                        {"drag", t.drag.note},
+                        {"models", models},
+                        {"error_percent", err},
+                        {"warnings", cli::warnings_json(validity_warnings(t, true))},
+                        {"optimal", optimal},
+                        {"target", target},
+                        {"trajectories", trajectories},
+                        {"range_curve", range_curve_json(l, angles, u)}};
+        } catch (const invalid_input& e) {
+            throw t.explain(e);
+        }
+    });
+}
+
+/// What the page labels with: the seven characteristics (key, name, symbol, unit) and the
+/// unit of each dimension in a unit system, all from the library's tables.
+std::string labels_json(const std::string& system) {
+    return answer([&] {
+        const UnitSystem u = parse_unit_system(system, Spelling::python);
+        json chars = json::array();
+        for (std::size_t i = 0; i < characteristic_table.size(); ++i) {
+            const auto& q = characteristic_table[i];
+            chars.push_back({{"key", std::string(q.key)}, {"name", std::string(q.name)}, {"symbol", std::string(q.symbol)},
+                             {"unit", unit_name(q.dimension, u)}});
+        }
+        json units = json::object();
+        for (auto [name, d] : {std::pair{"speed", Dimension::speed}, {"length", Dimension::length}, {"mass", Dimension::mass},
+                               {"temperature", Dimension::temperature}, {"pressure", Dimension::pressure},
+                               {"density", Dimension::density}}) {
+            const char* du = default_unit(d, u);
+            units[name] = du ? du : unit_name(d, u);
+        }
+        return json{{"characteristics", chars}, {"units", units}};
+    });
+}
+
+emscripten::val run_cli(const std::vector<std::string>& args) {
+    const cli::Result r = cli::run(args);
+    emscripten::val o = emscripten::val::object();
+    o.set("status", r.status);
+    o.set("out", r.out);
+    o.set("err", r.err);
+    return o;
+}
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(midair) {
+    emscripten::register_vector<std::string>("StringList");
+    emscripten::function("run", &run_cli);
+    emscripten::function("solveJson", &solve_request);
+    emscripten::function("exploreJson", &explore_request);
+    emscripten::function("labelsJson", &labels_json);
+    emscripten::function("cliOption", emscripten::optional_override([](const std::string& canonical) { return spell(canonical, Spelling::cli); }));
+    emscripten::function("version", emscripten::optional_override([] { return std::string(midair::version); }));
+}
