@@ -116,6 +116,30 @@ if(MIDAIR_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# The web page (web/): the library compiled to WebAssembly by emscripten, built by
+# scripts/build-web.sh into build/web (its own emscripten build tree in build/web-build,
+# incremental), and its browser tests (headless Chromium, node --test) in CTest. On by
+# default where emscripten, node and the page's npm packages (scripts/setup.sh) are there.
+find_program(MIDAIR_EMCMAKE emcmake)
+find_program(MIDAIR_NODE node)
+set(MIDAIR_WEB_DEFAULT OFF)
+if(MIDAIR_TOP_LEVEL AND MIDAIR_BUILD_TOOLS AND MIDAIR_EMCMAKE AND MIDAIR_NODE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/web/node_modules/uplot)
+  set(MIDAIR_WEB_DEFAULT ON)
+endif()
+option(MIDAIR_WEB "Build the web page with emscripten and run its browser tests" ${MIDAIR_WEB_DEFAULT})
+if(MIDAIR_WEB)
+  add_custom_target(midair_web ALL
+    COMMAND ${CMAKE_COMMAND} -E env MIDAIR_WEB_BUILD=${CMAKE_BINARY_DIR}/web-build
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/build-web.sh ${CMAKE_BINARY_DIR}/web
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} USES_TERMINAL COMMENT "web page: emscripten build into ${CMAKE_BINARY_DIR}/web")
+  if(MIDAIR_BUILD_TESTS)
+    find_program(MIDAIR_CHROMIUM NAMES chromium chromium-browser REQUIRED)
+    add_test(NAME web_browser COMMAND ${MIDAIR_NODE} --test web/tests/ WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(web_browser PROPERTIES TIMEOUT 600 ENVIRONMENT
+      "MIDAIR_WEB_DIR=${CMAKE_BINARY_DIR}/web;MIDAIR_CLI=$<TARGET_FILE:midair_cli>;CHROMIUM=${MIDAIR_CHROMIUM};MIDAIR_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts")
+  endif()
+endif()
+
 # install + export: find_package(midair CONFIG) gives midair::midair
 include(CMakePackageConfigHelpers)
 install(TARGETS midair EXPORT midairTargets

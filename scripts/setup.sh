@@ -20,17 +20,30 @@ packages=(
   python3-pytest python3-venv python3-setuptools python3-wheel python3-pip  # its tests, pip install .
   python3-pandas python3-xarray python3-dask python3-distributed  # to_pandas, sweep as xarray, midair.dask
   python3-matplotlib python3-scipy        # docs/python.md figures, bench/python_bench.py (solve_ivp)
+  emscripten nodejs                       # the web page (web/): the library in WebAssembly
+  chromium fonts-dejavu-core              # its browser tests (headless, puppeteer-core), text in screenshots
 )
 missing=()
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo=sudo
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo=sudo
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# npm: part of some nodejs builds (NodeSource's), a package of its own in Debian's
+if ! command -v npm >/dev/null; then
+  DEBIAN_FRONTEND=noninteractive ${sudo:-} apt-get install -y -qq --no-install-recommends npm >/dev/null
+fi
+# the page's npm packages (uPlot; puppeteer-core for the tests), exactly as package-lock.json
+# pins them, again only when the lock file changed since the last install
+if [ ! -f web/node_modules/.package-lock.json ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
+  echo "setup: npm ci in web/"
+  (cd web && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
 
 # shellcheck disable=SC2086

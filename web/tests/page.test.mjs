@@ -1,0 +1,310 @@
+// The explorer page in a real browser: Debian's Chromium, headless, driven by puppeteer-core
+// (which downloads no browser), the page served on an ephemeral port of 127.0.0.1.
+// References are independent of the page: the native `midair` binary (MIDAIR_CLI), run with
+// an argument vector, never a shell.
+//
+// Environment: MIDAIR_WEB_DIR (the built page, default build/web), MIDAIR_CLI (default
+// build/midair), CHROMIUM (default /usr/bin/chromium), MIDAIR_WEB_ARTIFACTS (screenshots
+// and the timing table, default build/web-artifacts).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, mkdirSync, readFileSync, readdirSync, writeFileSync, rmSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import puppeteer from 'puppeteer-core';
+import { serve } from '../serve.mjs';
+
+const root = resolve(fileURLToPath(new URL('../..', import.meta.url)));
+const webDir = process.env.MIDAIR_WEB_DIR || join(root, 'build', 'web');
+const cli = process.env.MIDAIR_CLI || join(root, 'build', 'midair');
+const artifacts = process.env.MIDAIR_WEB_ARTIFACTS || join(root, 'build', 'web-artifacts');
+mkdirSync(artifacts, { recursive: true });
+
+let server, browser, base, profile;
+const problems = [];  // console errors and page errors of every page opened
+
+before(async () => {
+  server = await serve(webDir, 0);
+  base = `http://127.0.0.1:${server.address().port}/`;
+  profile = mkdtempSync(join(tmpdir(), 'midair-chromium-'));
+  browser = await puppeteer.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    userDataDir: profile,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run',
+      '--disable-default-apps', '--disable-sync'],
+  });
+});
+after(async () => {
+  await browser?.close();
+  server?.close();
+  if (profile) rmSync(profile, { recursive: true, force: true });
+});
+
+async function open(query = '', viewport = { width: 1280, height: 1000 }) {
+  const page = await browser.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  await page.setViewport(viewport);
+  await page.goto(base + query);
+  await page.waitForSelector('body[data-ready="1"]', { timeout: 30000 });
+  return page;
+}
+
+/// The native CLI's JSON for the same launch.
+function native(args) { return JSON.parse(execFileSync(cli, args, { encoding: 'utf8' })); }
+
+/// Relative agreement to 1e-12: the page runs the same C++ compiled to WebAssembly, whose
+/// libm (musl) differs from glibc's by an ulp or two in log/atan/exp; the formulas and the
+/// quadrature amplify that by at most ~100 ulps (2.2e-14), so 1e-12 has margin and still
+/// catches any difference of rule, unit or model (those are >= 1e-6).
+function close(actual, expected, what) {
+  if (expected === null) { assert.equal(actual, null, what); return; }
+  assert.ok(Number.isFinite(actual), `${what}: ${actual}`);
+  const scale = Math.max(Math.abs(expected), 1e-300);
+  assert.ok(Math.abs(actual - expected) <= 1e-12 * scale, `${what}: page ${actual}, CLI ${expected}`);
+}
+
+/// Sets a form control as a user would (the value, then the event the page listens to).
+async function set(page, id, value) {
+  await page.$eval(`#${id}`, (el, v) => {
+    el.value = v;
+    el.dispatchEvent(new Event(el.tagName === 'SELECT' ? 'change' : 'input', { bubbles: true }));
+  }, value);
+}
+async function table(page) {
+  return page.$$eval('#results tbody tr', (rows) => Object.fromEntries(rows.map((r) => [r.dataset.key,
+    Object.fromEntries([...r.querySelectorAll('td[data-model]')].map((c) => [c.dataset.model, c.dataset.value === undefined ? null : Number(c.dataset.value)]))])));
+}
+
+const KEYS = ['range', 'apex_x', 'max_height', 'flight_time', 'ascent_time', 'impact_angle', 'asymptote_x'];
+
+test('the page loads with no console error and exposes window.midair', async () => {
+  const page = await open();
+  assert.equal(await page.evaluate(() => typeof window.midair.solve), 'function');
+  assert.equal(await page.evaluate(() => window.midair.version()), execFileSync(cli, ['--version'], { encoding: 'utf8' }).trim().split(/\s+/).pop());
+  await page.close();
+  assert.deepEqual(problems, []);
+});
+
+// launches given through the form: every way of giving drag, air, heights, wind, units
+const launches = [
+  { form: { v0: '55', angle: '45', drag: 'ball', ball: 'baseball' }, cli: ['--v0', '55', '--angle', '45', '--ball', 'baseball'] },
+  { form: { v0: '80', angle: '20', drag: 'k', k: '0.022' }, cli: ['--v0', '80', '--angle', '20', '--k', '0.022'] },
+  { form: { v0: '30', angle: '60', drag: 'vterm', vterm: '22' }, cli: ['--v0', '30', '--angle', '60', '--vterm', '22'] },
+  { form: { v0: '40', angle: '30', drag: 'physical', mass: '0.057', diameter: '0.067', cd: '0.55', air: 'altitude', altitude: '1600' },
+    cli: ['--v0', '40', '--angle', '30', '--mass', '0.057', '--diameter', '0.067', '--cd', '0.55', '--altitude', '1600'] },
+  { form: { v0: '90mph', angle: '35', drag: 'ball', ball: 'baseball-mlb', air: 'weather', temperature: '86', pressure: '29.9', humidity: '60', units: 'imperial' },
+    cli: ['--v0', '90mph', '--angle', '35', '--ball', 'baseball-mlb', '--temperature', '86', '--pressure', '29.9', '--humidity', '60', '--units', 'imperial'] },
+  { form: { v0: '25', angle: '40', drag: 'k', k: '0.002', height: '10', landing_height: '2', wind: '-3' },
+    cli: ['--v0', '25', '--angle', '40', '--k', '0.002', '--height', '10', '--landing-height', '2', '--wind', '-3'], noFormulas: true },
+];
+
+test('the seven characteristics on the page equal the native CLI for each model', async () => {
+  for (const l of launches) {
+    const page = await open();
+    // the selects first (they show the fields), then the boxes
+    const order = ['units', 'drag', 'ball', 'air'];
+    for (const id of order.filter((i) => i in l.form)) await set(page, id, l.form[id]);
+    for (const id of Object.keys(l.form).filter((i) => !order.includes(i))) await set(page, id, l.form[id]);
+    const t = await table(page);
+    for (const model of ['analytic', 'exact', 'parabolic']) {
+      if (model === 'analytic' && l.noFormulas) {
+        assert.ok(KEYS.every((k) => t[k].analytic === null), 'no analytic values with heights and wind');
+        continue;
+      }
+      const ref = native(['solve', ...l.cli, '--model', model, '--format', 'json']);
+      for (const k of KEYS) close(t[k][model], ref[k], `${l.cli.join(' ')} ${model} ${k}`);
+    }
+    // the scripting interface returns the CLI's object itself: same keys, same values
+    const req = Object.fromEntries(Object.entries(l.form).filter(([k]) => !['drag', 'air'].includes(k)));
+    const viaApi = await page.evaluate((r) => window.midair.solve({ ...r, model: 'exact' }), req);
+    const ref = native(['solve', ...l.cli, '--model', 'exact', '--format', 'json']);
+    assert.deepEqual(Object.keys(viaApi), Object.keys(ref));
+    assert.deepEqual(viaApi.input && Object.keys(viaApi.input), Object.keys(ref.input));
+    assert.deepEqual(viaApi.units, ref.units);
+    assert.deepEqual(viaApi.warnings, ref.warnings);
+    for (const k of KEYS) close(viaApi[k], ref[k], `api ${k}`);
+    await page.close();
+  }
+  assert.deepEqual(problems, []);
+});
+
+test('bad input shows the library message beside the field and keeps the last plot', async () => {
+  const page = await open();
+  const before_ = await table(page);
+  const canvas = () => page.$eval('#traj-plot canvas', (c) => c.toDataURL());
+  const picture = await canvas();
+  const cases = [
+    ['angle', '95', 'angle = 95: must be'],
+    ['v0', '', "v0 = '': empty"],
+    ['g', 'abc', "g = 'abc'"],
+  ];
+  for (const [id, value, expect] of cases) {
+    await set(page, id, value);
+    const msg = await page.$eval(`#msg-${id}`, (e) => e.textContent);
+    assert.ok(msg.startsWith(expect), `${id} = '${value}': '${msg}'`);
+    assert.equal(await page.$eval(`#${id}`, (e) => e.getAttribute('aria-invalid')), 'true');
+    assert.deepEqual(await table(page), before_, 'the results stay those of the last valid throw');
+    assert.equal(await canvas(), picture, 'the plot stays');
+    await set(page, id, id === 'angle' ? '45' : id === 'v0' ? '55' : '9.81');
+    assert.equal(await page.$eval(`#msg-${id}`, (e) => e.textContent), '');
+  }
+  // a negative mass: the message of the library, in the field's own place
+  await set(page, 'drag', 'physical');
+  await set(page, 'mass', '-1');
+  const apiMessage = await page.evaluate(() => {
+    try { window.midair.solve({ v0: 55, angle: 45, mass: '-1', diameter: '0.0737', cd: '0.35' }); } catch (e) { return e.message; }
+    return '';
+  });
+  assert.equal(await page.$eval('#msg-mass', (e) => e.textContent), apiMessage);
+  assert.match(await page.$eval('#msg-mass', (e) => e.textContent), /^mass = -1: must be a finite number > 0 \(kg\)$/);
+  // the API: an Error naming the field
+  const err = await page.evaluate(() => { try { window.midair.solve({ v0: 55, angle: 95, k: 0.001 }); } catch (e) { return { message: e.message, field: e.field }; } return null; });
+  assert.equal(err.field, 'angle');
+  await page.close();
+  assert.deepEqual(problems, []);
+});
+
+test('the URL reproduces the view', async () => {
+  const page = await open();
+  await set(page, 'drag', 'vterm');
+  await set(page, 'vterm', '18');
+  await set(page, 'v0', '33');
+  await set(page, 'angle', '52');
+  await set(page, 'units', 'imperial');
+  await page.click('#keep');
+  const url = page.url();
+  const t = await table(page);
+  const second = await browser.newPage();
+  second.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  await second.goto(url);
+  await second.waitForSelector('body[data-ready="1"]');
+  assert.deepEqual(await table(second), t);
+  assert.equal(await second.$eval('#vterm', (e) => e.value), '18');
+  assert.equal(await second.$eval('#units', (e) => e.value), 'imperial');
+  assert.equal(await second.evaluate(() => document.querySelectorAll('.u-legend .u-series').length),
+    await page.evaluate(() => document.querySelectorAll('.u-legend .u-series').length), 'the kept throw too');
+  await page.close();
+  await second.close();
+  assert.deepEqual(problems, []);
+});
+
+test('the CSV and JSON downloads equal midair trajectory', async () => {
+  const page = await open();
+  const dir = mkdtempSync(join(tmpdir(), 'midair-dl-'));
+  const cdp = await page.createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir });
+  await set(page, 'drag', 'k');
+  await set(page, 'k', '0.002');
+  await set(page, 'v0', '70');
+  await set(page, 'angle', '20');
+  for (const model of ['exact', 'analytic']) {
+    await set(page, 'dl-model', model);
+    await page.click('#dl-csv');
+    const file = join(dir, `midair-trajectory-${model}.csv`);
+    for (let i = 0; i < 100 && !existsSync(file); ++i) await new Promise((r) => setTimeout(r, 50));
+    const got = readFileSync(file, 'utf8').trim().split('\n');
+    const want = execFileSync(cli, ['trajectory', '--v0', '70', '--angle', '20', '--k', '0.002', '--model', model, '--points', '201'], { encoding: 'utf8' }).trim().split('\n');
+    assert.equal(got[0], want[0], 'columns');
+    assert.equal(got.length, want.length);
+    for (let i = 1; i < want.length; ++i) {
+      const a = got[i].split(',').map(Number), b = want[i].split(',').map(Number);
+      // y at the landing point is ~1e-12 m of rounding: absolute 1e-9 m there, relative elsewhere
+      b.forEach((v, j) => assert.ok(Math.abs(a[j] - v) <= 1e-12 * Math.abs(v) + 1e-9, `${model} row ${i} col ${j}: ${a[j]} vs ${v}`));
+    }
+  }
+  await set(page, 'dl-model', 'exact');
+  await page.click('#dl-json');
+  const file = join(dir, 'midair-trajectory-exact.json');
+  for (let i = 0; i < 100 && !existsSync(file); ++i) await new Promise((r) => setTimeout(r, 50));
+  const got = JSON.parse(readFileSync(file, 'utf8'));
+  const want = native(['trajectory', '--v0', '70', '--angle', '20', '--k', '0.002', '--model', 'exact', '--points', '201', '--format', 'json']);
+  assert.deepEqual(Object.keys(got), Object.keys(want));
+  assert.deepEqual(got.columns, want.columns);
+  assert.equal(got.points.length, want.points.length);
+  rmSync(dir, { recursive: true, force: true });
+  await page.close();
+  assert.deepEqual(problems, []);
+});
+
+test('Table 1 view shows the 63 cells with their marks', async () => {
+  const page = await open();
+  await page.click('#table1-view summary');
+  await page.waitForSelector('#table1 table');
+  const rows = await page.$$eval('#table1 tbody tr', (r) => r.length);
+  const marked = await page.$$eval('#table1 tbody tr.off', (r) => r.length);
+  const ref = native(['paper', '--format', 'json']).table1;
+  assert.equal(rows, ref.length);
+  assert.equal(marked, ref.filter((c) => c.paper_numeric_off).length);
+  await page.close();
+});
+
+/// Pixel variance of a screenshot, computed in the page's own canvas (no PNG decoder needed).
+async function variance(page, png) {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = 'data:image/png;base64,' + b64;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width; c.height = img.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let s = 0, s2 = 0, n = 0;
+    for (let i = 0; i < d.length; i += 16) { const v = (d[i] + d[i + 1] + d[i + 2]) / 3; s += v; s2 += v * v; ++n; }
+    return s2 / n - (s / n) ** 2;
+  }, png.toString('base64'));
+}
+
+test('desktop and phone screenshots are not blank', async () => {
+  for (const [name, viewport] of [['desktop', { width: 1280, height: 900 }], ['phone', { width: 390, height: 844, isMobile: true, deviceScaleFactor: 2 }]]) {
+    const page = await open('', viewport);
+    const png = Buffer.from(await page.screenshot({ fullPage: name === 'phone' }));
+    writeFileSync(join(artifacts, `${name}.png`), png);
+    const v = await variance(page, png);
+    // a blank page has variance 0; this page's text and curves give > 1000 (grey levels squared)
+    assert.ok(v > 100, `${name} screenshot variance ${v}`);
+    if (name === 'phone') {
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+      assert.ok(overflow <= 1, `the phone layout fits its width (overflow ${overflow} px)`);
+    }
+    await page.close();
+  }
+  assert.deepEqual(problems, []);
+});
+
+test('every control is labelled and reachable by keyboard', async () => {
+  const page = await open();
+  const unlabelled = await page.evaluate(() => [...document.querySelectorAll('input, select, button')]
+    .filter((e) => !e.closest('[hidden]'))
+    .filter((e) => !(e.labels && e.labels.length) && !e.getAttribute('aria-label') && !(e.tagName === 'BUTTON' && e.textContent.trim()))
+    .map((e) => e.id || e.outerHTML.slice(0, 60)));
+  assert.deepEqual(unlabelled, []);
+  // the slider moves with the arrow keys and the page follows
+  await page.focus('#angle-slider');
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await page.$eval('#angle', (e) => e.value), '45.5');
+  await page.close();
+});
+
+test('speed: 100 slider moves, event to finished redraw (benchmark, written to the artifacts)', async () => {
+  const page = await open();
+  await page.focus('#v0-slider');
+  const start = await page.evaluate(() => window.midair.timings.length);
+  for (let i = 0; i < 100; ++i) {
+    await page.keyboard.press(i < 50 ? 'ArrowRight' : 'ArrowLeft');
+    await page.waitForFunction((n) => window.midair.timings.length >= n, {}, start + i + 1);
+  }
+  const t = await page.evaluate((s) => window.midair.timings.slice(s), start);
+  assert.equal(t.length, 100);
+  const sorted = [...t].sort((a, b) => a - b);
+  const result = { moves: t.length, median_ms: sorted[49] / 2 + sorted[50] / 2, worst_ms: sorted[99], best_ms: sorted[0],
+    chromium: await browser.version(), points: 201, angles: 181 };
+  writeFileSync(join(artifacts, 'timing.json'), JSON.stringify(result, null, 2) + '\n');
+  console.log(`# slider to redraw: median ${result.median_ms.toFixed(2)} ms, worst ${result.worst_ms.toFixed(2)} ms over 100 moves`);
+  await page.close();
+  assert.deepEqual(problems, []);
+});
