@@ -24,6 +24,7 @@
   let trajPlot = null, rangePlot = null, trajSeriesKey = '';
   let pending = 0, pendingStart = 0;
   const timings = [];      // ms from an input event to the finished redraw
+  const computeTimings = [];  // ms of that in the library (exploreJson and JSON.parse)
   let anim = null;         // {start, speed, t}: the ball in flight
 
   // ------------------------------------------------------------------ the library
@@ -126,7 +127,9 @@
     const req = request();
     let answer;
     try {
+      const c0 = performance.now();
       answer = call(M.exploreJson, req);
+      computeTimings.push(performance.now() - c0);
     } catch (e) {
       clearMessages();
       showError(e);
@@ -262,7 +265,9 @@
         ctx.stroke();
         ctx.setLineDash([]);
         ctx.font = `${11 * devicePixelRatio}px sans-serif`;
-        ctx.fillText(`x_as ${m}`, px(c.asymptote_x) + 3, u.bbox.top + 12 * devicePixelRatio * (m === 'exact' ? 2 : 1));
+        // labels on either side: the two asymptotes are often a pixel apart
+        ctx.textAlign = m === 'exact' ? 'left' : 'right';
+        ctx.fillText(`x_as ${m}`, px(c.asymptote_x) + (m === 'exact' ? 4 : -4), u.bbox.top + 12 * devicePixelRatio);
       }
     }
     if (anim) {
@@ -564,6 +569,7 @@
     run,
     version: () => M.version(),
     timings,
+    computeTimings,
     state: () => ({ request: lastRequest, answer: last }),
   };
   api.ready = ready;

@@ -262,7 +262,7 @@ async function variance(page, png) {
 test('desktop and phone screenshots are not blank', async () => {
   for (const [name, viewport] of [['desktop', { width: 1280, height: 900 }], ['phone', { width: 390, height: 844, isMobile: true, deviceScaleFactor: 2 }]]) {
     const page = await open('', viewport);
-    const png = Buffer.from(await page.screenshot({ fullPage: name === 'phone' }));
+    const png = Buffer.from(await page.screenshot());
     writeFileSync(join(artifacts, `${name}.png`), png);
     const v = await variance(page, png);
     // a blank page has variance 0; this page's text and curves give > 1000 (grey levels squared)
@@ -290,6 +290,40 @@ test('every control is labelled and reachable by keyboard', async () => {
   await page.close();
 });
 
+test('pointer readout, dragging the target range, play and keep', async () => {
+  const page = await open();
+  // the readout under the pointer: x, then y (and t, V where the model has them) per model
+  const over = async (sel) => { const h = await page.$(sel); await h.scrollIntoView(); return h.boundingBox(); };
+  const box = await over('#traj-plot .u-over');
+  await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.5);
+  const readout = await page.$eval('#readout', (e) => e.textContent);
+  assert.match(readout, /^x = [0-9.]+ m · analytic: y = [0-9.]+ m · exact: y = [0-9.]+ m, t = [0-9.]+ s, V = [0-9.]+ m\/s/);
+  // dragging on L(theta0) moves the target, and the two angles follow the library's
+  const rbox = await over('#range-plot .u-over');
+  await page.mouse.move(rbox.x + rbox.width / 2, rbox.y + rbox.height * 0.7);
+  await page.mouse.down();
+  await page.mouse.move(rbox.x + rbox.width / 2, rbox.y + rbox.height * 0.6, { steps: 3 });
+  await page.mouse.up();
+  const target = await page.$eval('#target', (e) => e.value);
+  assert.notEqual(target, '100');
+  const angles = native(['angles', '--v0', '55', '--ball', 'baseball', '--range', target, '--model', 'exact', '--format', 'json']);
+  const shown = await page.evaluate(() => window.midair.state().answer.target.exact);
+  // a root of L(theta0) = target: the page's L differs from the native one by ~1e-14
+  // relative, which moves the root by 1e-14 L / (dL/dtheta0), under 1e-11 deg away from the
+  // optimum (dL/dtheta0 > 1 m/deg here): 1e-10 relative
+  for (const [got, want] of [[shown.low, angles.angles[0]], [shown.high, angles.angles[1]]])
+    assert.ok(Math.abs(got - want) <= 1e-10 * want, `angle ${got} vs ${want}`);
+  // play: the button is disabled while the balls fly, and no error is thrown
+  await page.click('#play');
+  assert.equal(await page.$eval('#play', (e) => e.disabled), true);
+  // keep: one more trajectory per drag model in the legend
+  const n = await page.evaluate(() => document.querySelectorAll('#traj-plot .u-legend .u-series').length);
+  await page.click('#keep');
+  assert.equal(await page.evaluate(() => document.querySelectorAll('#traj-plot .u-legend .u-series').length), n + 2);
+  await page.close();
+  assert.deepEqual(problems, []);
+});
+
 test('speed: 100 slider moves, event to finished redraw (benchmark, written to the artifacts)', async () => {
   const page = await open();
   await page.focus('#v0-slider');
@@ -299,10 +333,11 @@ test('speed: 100 slider moves, event to finished redraw (benchmark, written to t
     await page.waitForFunction((n) => window.midair.timings.length >= n, {}, start + i + 1);
   }
   const t = await page.evaluate((s) => window.midair.timings.slice(s), start);
+  const c = await page.evaluate(() => window.midair.computeTimings.slice(-100));
   assert.equal(t.length, 100);
-  const sorted = [...t].sort((a, b) => a - b);
-  const result = { moves: t.length, median_ms: sorted[49] / 2 + sorted[50] / 2, worst_ms: sorted[99], best_ms: sorted[0],
-    chromium: await browser.version(), points: 201, angles: 181 };
+  const stats = (a) => { const s = [...a].sort((x, y) => x - y); return { median_ms: s[49] / 2 + s[50] / 2, worst_ms: s[99], best_ms: s[0] }; };
+  // event to finished redraw, and the part of it spent in the library (exploreJson + JSON.parse)
+  const result = { moves: t.length, ...stats(t), library: stats(c), chromium: await browser.version(), points: 201, angles: 181 };
   writeFileSync(join(artifacts, 'timing.json'), JSON.stringify(result, null, 2) + '\n');
   console.log(`# slider to redraw: median ${result.median_ms.toFixed(2)} ms, worst ${result.worst_ms.toFixed(2)} ms over 100 moves`);
   await page.close();
