@@ -28,6 +28,7 @@
 #include <numbers>
 
 #include "angles.hpp"
+#include "level_flight.hpp"
 #include "midair/error.hpp"
 #include "series.hpp"
 
@@ -116,12 +117,7 @@ const Tan89& tan89() {
 
 AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
     validate(launch);
-    if (launch.wind != 0)
-        throw invalid_input("wind", format_value(launch.wind),
-                            "0 for the analytic model: formulas (4)-(8) assume still air (use the exact or rk4 model)");
-    if (launch.height != 0)
-        throw invalid_input("height", format_value(launch.height),
-                            "0 for the analytic model: formulas (4)-(8) assume launch and landing at y = 0 (use the exact or rk4 model)");
+    detail::require_level_still_air(launch, "analytic", "formulas (4)-(8)");
     const double V0 = launch.v0, g = launch.g;
     const double V02g = V0 * V0 / g;
     const detail::SinCos t0 = detail::sincos_deg(launch.angle_deg);
@@ -238,15 +234,11 @@ AnalyticLaunch::AnalyticLaunch(const Launch& launch) : launch_(launch) {
 }
 
 double AnalyticLaunch::height_at_x(double x) const noexcept {
-    const double H = result_.max_height, L = result_.range, xa = result_.apex_x;
-    double den = xa * xa + (L - 2 * xa) * x;
-    return den > 0 ? H * x * (L - x) / den : 0.0;
+    return detail::apex_curve(result_.max_height, result_.range, result_.apex_x, x);
 }
 
 double AnalyticLaunch::height_at_t(double t) const noexcept {
-    const double H = result_.max_height, T = result_.flight_time, ta = result_.ascent_time;
-    double den = ta * ta + (T - 2 * ta) * t;
-    return den > 0 ? H * t * (T - t) / den : 0.0;
+    return detail::apex_curve(result_.max_height, result_.flight_time, result_.ascent_time, t);
 }
 
 Characteristics solve_analytic(const Launch& launch) { return AnalyticLaunch(launch).characteristics(); }

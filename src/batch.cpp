@@ -173,7 +173,7 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
             if (out.status[i] == LaneStatus::ok &&
                 !(std::isfinite(out.range[i]) && std::isfinite(out.apex_x[i]) && std::isfinite(out.max_height[i]) &&
                   std::isfinite(out.flight_time[i]) && std::isfinite(out.ascent_time[i]) && std::isfinite(out.impact_angle[i]) &&
-                  (std::isfinite(out.asymptote_x[i]) || (out.asymptote_x[i] == std::numeric_limits<double>::infinity() && (in.k[i] == 0 || model == Model::parabolic || (!in.wind.empty() && in.wind[i] != 0))))))
+                  (std::isfinite(out.asymptote_x[i]) || (out.asymptote_x[i] == std::numeric_limits<double>::infinity() && (in.k[i] == 0 || model == Model::parabolic || model == Model::chudinov2014 || (!in.wind.empty() && in.wind[i] != 0))))))
                 invalid(i);
     };
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());

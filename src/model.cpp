@@ -3,6 +3,7 @@
 #include <array>
 
 #include "midair/analytic.hpp"
+#include "midair/chudinov2014.hpp"
 #include "midair/exact.hpp"
 #include "midair/parabolic.hpp"
 #include "midair/rk4.hpp"
@@ -10,8 +11,19 @@
 namespace midair {
 
 namespace {
-constexpr std::array<std::string_view, 4> names{"analytic", "exact", "rk4", "parabolic"};
+constexpr std::array<std::string_view, 5> names{"analytic", "exact", "rk4", "parabolic", "chudinov2014"};
+constexpr std::array<Model, 5> all{Model::analytic, Model::exact, Model::rk4, Model::parabolic, Model::chudinov2014};
 }
+
+std::span<const Model> models() { return all; }
+
+std::string model_list() {
+    std::string s;
+    for (auto n : names) s += (s.empty() ? "" : ", ") + std::string(n);
+    return s;
+}
+
+bool is_approximation(Model m) { return m == Model::analytic || m == Model::chudinov2014; }
 
 std::string_view to_string(Model m) { return names[static_cast<int>(m)]; }
 
@@ -27,6 +39,7 @@ Characteristics solve(const Launch& launch, Model model, const SolveOptions& opt
         case Model::exact: return solve_exact(launch);
         case Model::rk4: return solve_rk4(launch, options.rk4_step);
         case Model::parabolic: return solve_parabolic(launch);
+        case Model::chudinov2014: return solve_chudinov2014(launch);
     }
     return solve_analytic(launch);  // unreachable: every enumerator is handled above
 }

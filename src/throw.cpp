@@ -149,6 +149,7 @@ std::string describe(Model m) {
         case Model::exact: return "exact: quadratures (3) of system (1)";
         case Model::rk4: return "rk4: fixed-step Runge-Kutta on system (1)";
         case Model::parabolic: return "parabolic: no drag, formulas (10)";
+        case Model::chudinov2014: return "chudinov2014: Chudinov's earlier formulas (2014)";
     }
     return "";
 }
@@ -254,7 +255,7 @@ ThrowPlan plan(const ThrowInput& in, const ThrowRules& rules) {
         auto m = parse_model(*in.model);
         if (!m)
             relation("model", *in.model,
-                     fmt::format("{} = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", r.name("model"), *in.model));
+                     fmt::format("{} = '{}': unknown model; must be one of {}", r.name("model"), *in.model, model_list()));
         p.model = *m;
     }
     if (in.step) p.options.rk4_step = read_input("step", *in.step, in.units, in.spelling);

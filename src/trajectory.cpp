@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "midair/analytic.hpp"
+#include "midair/chudinov2014.hpp"
 #include "midair/error.hpp"
 #include "midair/exact.hpp"
 #include "midair/parabolic.hpp"
@@ -24,6 +25,21 @@ Trajectory trajectory(const Launch& launch, Model model, int points, Curve curve
         for (int i = 0; i < points; ++i) {
             const double s = end * i / (points - 1);
             tr.points.push_back({s, by_x ? al.height_at_x(s) : al.height_at_t(s)});
+        }
+        return tr;
+    }
+    if (model == Model::chudinov2014) {
+        const Chudinov2014Launch cl(launch);
+        const auto& c = cl.characteristics();
+        const bool by_x = curve == Curve::x;
+        tr.columns = by_x ? std::vector<std::string_view>{"x", "y"} : std::vector<std::string_view>{"t", "x", "y"};
+        tr.formula = by_x ? "chudinov2014: y(x)" : "chudinov2014: x(t), y(t)";
+        const double end = by_x ? c.range : c.flight_time;
+        tr.points.reserve(points);
+        for (int i = 0; i < points; ++i) {
+            const double s = end * i / (points - 1);
+            if (by_x) tr.points.push_back({s, cl.height_at_x(s)});
+            else tr.points.push_back({s, cl.x_at_t(s), cl.height_at_t(s)});
         }
         return tr;
     }

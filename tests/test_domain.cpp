@@ -70,7 +70,7 @@ const std::vector<double> ps{nan_, -1, below(0.0), 0, tiny, 1e-300, below(min_dr
 
 TEST(Domain, EveryInputsBoundaryEveryModel) {
     const Launch base{55, 45, 0.001, 9.81};
-    for (Model m : {Model::analytic, Model::exact, Model::parabolic, Model::rk4}) {
+    for (Model m : models()) {
         for (double v : v0s) {
             Launch l = base;
             l.v0 = v;
@@ -81,7 +81,7 @@ TEST(Domain, EveryInputsBoundaryEveryModel) {
             l.angle_deg = a;
             finite_or_refused(l, m);
             l.height = 2;  // from above the landing level: level and downward throws too
-            if (m != Model::analytic) finite_or_refused(l, m);
+            if (!is_approximation(m)) finite_or_refused(l, m);
         }
         for (double g : gs) {
             Launch l = base;
@@ -112,7 +112,7 @@ TEST(Domain, EveryInputsBoundaryEveryModel) {
 
 // The corners of the domain together: extreme speeds with extreme gravity and drag.
 TEST(Domain, CornersTogether) {
-    for (Model m : {Model::analytic, Model::exact, Model::parabolic})
+    for (Model m : {Model::analytic, Model::exact, Model::parabolic, Model::chudinov2014})
         for (double v : {min_speed, 1.0, 1e6})
             for (double g : {min_gravity, 9.81, 1e4})
                 for (double a : {min_angle_deg, 1e-3, 45.0, 89.9999, 90.0})

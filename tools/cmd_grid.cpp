@@ -185,7 +185,7 @@ void add_grid_commands(CLI::App& app, Registry& r) {
         sub->add_option("--angle", o->angle, "theta0, degrees: a number or start:stop:count[:log]")->type_name("AXIS")->required();
         sub->add_option("--k", o->k, "k, s^2/m^2: a number or start:stop:count[:log]")->type_name("AXIS")->required();
         sub->add_option("--g", o->g, "gravity, m/s^2 (default 9.81)")->type_name("G");
-        sub->add_option("--model", o->model, "analytic (default) | exact | rk4 | parabolic")->type_name("MODEL");
+        sub->add_option("--model", o->model, "analytic (default) | exact | rk4 | parabolic | chudinov2014")->type_name("MODEL");
         sub->add_option("--step", o->step, "rk4 time step, s (default 0.001)")->type_name("S");
         sub->add_option("--threads", o->threads, "worker threads (default 0: all cores)")->type_name("N");
         add_format_option(sub, o->format, {"csv", "json"});
@@ -232,7 +232,7 @@ void add_grid_commands(CLI::App& app, Registry& r) {
         add_text(sub, "--v0", o->launch.input.v0, "V0", "launch speed V0, m/s")->required();
         sub->add_option("--angle", o->angles, "angles start:stop:count[:log] in degrees")->type_name("AXIS")->required();
         add_text(sub, "--g", o->launch.input.g, "G", "gravity, m/s^2 (default 9.81)");
-        add_text(sub, "--model", o->launch.input.model, "MODEL", "analytic (default) | exact | rk4 | parabolic");
+        add_text(sub, "--model", o->launch.input.model, "MODEL", "analytic (default) | exact | rk4 | parabolic | chudinov2014");
         add_format_option(sub, o->format, {"csv", "json"});
         sub->footer("Angles where even k = 0 falls short are left out of the CSV (null in JSON).\nExamples:\n"
                     "  midair contour --range 130 --v0 50 --angle 10:80:15\n");

@@ -21,7 +21,10 @@ std::string run_solve(const Throw& t, const std::string& format, bool check, Con
         const auto v = shown(c, i, u);
         const auto& q = characteristic_table[i];
         out += fmt::format("  {:<16}{:<9}{:>14} {}\n", q.name, q.symbol, v ? fmt_num(*v) : "none",
-                           v ? unit_of(i, u) : (t.launch.k == 0 || t.model == Model::parabolic ? "(no drag)" : "(with wind)"));
+                           v ? unit_of(i, u)
+                             : t.launch.k == 0 || t.model == Model::parabolic ? "(no drag)"
+                             : t.model == Model::chudinov2014                  ? "(not in these formulas)"
+                                                                               : "(with wind)");
     }
     return out;
 }
@@ -140,8 +143,8 @@ void add_solve_commands(CLI::App& app, Registry& r) {
                          choice("--curve", *curve, {"x", "t"});
                          const Throw t = resolve_launch(*o);
                          const auto n = parse_count(*points, 2, 1000000, "points");
-                         if (*curve != "x" && t.model != Model::analytic)
-                             throw UsageError{fmt::format("--curve = {}: only for --model analytic; other models print t,x,y,vx,vy", *curve)};
+                         if (*curve != "x" && !is_approximation(t.model))
+                             throw UsageError{fmt::format("--curve = {}: only for --model analytic or chudinov2014; other models print t,x,y,vx,vy", *curve)};
                          ctx.out << explained(t, [&] { return run_trajectory(t, *format, int(n), *curve); });
                          return 0;
                      }});

@@ -54,7 +54,7 @@ void add_launch_options(CLI::App* app, LaunchOptions& o, bool with_model, Need n
              "height of the landing level above the same ground, m (default 0; may be above or below the launch point)");
     add_text(app, "--g", in.g, "G", "gravity g, m/s^2 (0 < g <= 1e4, default 9.81)");
     if (with_model) {
-        add_text(app, "--model", in.model, "MODEL", "analytic (default) | exact | rk4 | parabolic");
+        add_text(app, "--model", in.model, "MODEL", "analytic (default) | exact | rk4 | parabolic | chudinov2014");
         add_text(app, "--step", in.step, "S", "time step of the rk4 model, s (0 < step <= 1, default 0.001)");
     }
     add_units_option(app, o.units);
@@ -75,7 +75,7 @@ const std::string& choice(const std::string& option, const std::string& value, s
 
 Model model_of(const std::string& option, const std::string& name) {
     auto m = parse_model(name);
-    if (!m) throw UsageError{fmt::format("{} = '{}': unknown model; must be one of analytic, exact, rk4, parabolic", option, name)};
+    if (!m) throw UsageError{fmt::format("{} = '{}': unknown model; must be one of {}", option, name, model_list())};
     return *m;
 }
 

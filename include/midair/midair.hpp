@@ -5,6 +5,7 @@
 #include "midair/analytic.hpp"
 #include "midair/balls.hpp"
 #include "midair/characteristics.hpp"
+#include "midair/chudinov2014.hpp"
 #include "midair/drag.hpp"
 #include "midair/error.hpp"
 #include "midair/exact.hpp"

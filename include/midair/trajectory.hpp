@@ -2,6 +2,8 @@
 //
 //   analytic   y(x) by formula (5) at equally spaced x in [0, L], or y(t) by formula (9)
 //              at equally spaced t in [0, T]: columns x, y or t, y
+//   chudinov2014  y(x) at equally spaced x (columns x, y), or x(t) and y(t) at equally
+//              spaced t (columns t, x, y)
 //   exact      system (1) integrated by Dormand-Prince 5(4) (midair/exact.hpp)
 //   rk4        the classical Runge-Kutta steps (midair/rk4.hpp)
 //   parabolic  the drag-free parabola (midair/parabolic.hpp)

@@ -45,7 +45,6 @@ OK, INVALID = 0, 1
 # the numeric inputs of a throw (canonical names of the library's ThrowInput)
 _NUMERIC = ("v0", "angle", "k", "vterm", "mass", "diameter", "cd", "rho", "altitude", "temperature",
             "pressure", "humidity", "g", "height", "landing_height", "wind")
-_MODELS = ("analytic", "exact", "rk4", "parabolic")
 
 
 def _is_scalar(x: Any) -> bool:
@@ -162,7 +161,7 @@ def solve(v0, angle, *, k=None, vterm=None, ball=None, mass=None, diameter=None,
     g         gravity, m/s^2 (default 9.81)
     height, landing_height   above the same ground, m (the paper's formulas need both 0)
     wind      horizontal wind, m/s, + tailwind (exact and rk4 models)
-    model     "analytic" (formulas (4)-(8)), "exact", "rk4" (step, s), "parabolic"
+    model     "analytic" (formulas (4)-(8)), "exact", "rk4" (step, s), "parabolic", "chudinov2014"
     units     "si" or "imperial": the unit of bare numbers
     check     scalar calls: also compare the formulas with the exact model (warnings)
     threads   array calls: threads to use (0: all cores)

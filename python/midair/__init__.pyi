@@ -17,7 +17,7 @@ class FitFailure(RuntimeError): ...
 Number = Union[float, int, np.floating, np.integer]
 Value = Union[Number, str]                        # a number, or a string with a unit ("30 mph")
 ArrayValue = Union[Value, npt.ArrayLike]          # arrays broadcast like numpy
-Model = Literal["analytic", "exact", "rk4", "parabolic"]
+Model = Literal["analytic", "exact", "rk4", "parabolic", "chudinov2014"]
 Units = Literal["si", "imperial"]
 Axis = Union[Number, tuple[Number, Number, int], tuple[Number, Number, int, Literal["log"]]]
 
