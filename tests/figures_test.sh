@@ -6,7 +6,7 @@ set -eu
 midair=$1; src=$2; work=$3
 rm -rf "$work"; mkdir -p "$work"
 "$midair" paper --figures "$work/figs" > /dev/null
-for f in "$src"/docs/figures/*.dat; do
+for f in "$src"/docs/figures/fig*.dat; do  # the paper's figures (atlas data is not committed)
   cmp "$f" "$work/figs/$(basename "$f")" || { echo "FAIL: $(basename "$f") differs from the committed data"; exit 1; }
 done
 python3 - "$work/figs" <<'PY'

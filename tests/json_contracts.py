@@ -33,6 +33,8 @@ CASES = {
     "fit": [["--data", "docs/examples/throw.csv"], ["--data", "docs/examples/throw.csv", "--fit-height"], ["--data", "tests/data/line.csv"]],
     "air": [["--altitude", "1200"], ["--temperature", "30", "--pressure", "87520", "--humidity", "40"]],
     "balls": [[], ["--rho", "1.0"]],
+    "atlas": [["--angles", "5", "--ps", "4"], ["--model", "chudinov2014", "--quantity", "asymptote_x", "--angles", "3", "--ps", "3"],
+              ["--model", "analytic", "--quantity", "range", "--angles", "3", "--ps", "3"]],
 }
 
 

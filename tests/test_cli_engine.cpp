@@ -264,3 +264,34 @@ TEST(InProcess, EqualsTheBinarysContract) {
 }
 
 }  // namespace
+
+// midair atlas: a few cells against midair compare for the same (theta0, p) at another
+// scale (V0 = 50 m/s): the relative errors agree to 1e-9 % (scale invariance up to
+// rounding, tests/test_atlas.cpp); bad options are refused with one line.
+TEST(CliAtlas, CellsAgreeWithCompare) {
+    const Result r = run({"atlas", "--model", "analytic", "--angles", "3", "--angle-min", "20", "--angle-max", "70", "--ps", "3",
+                          "--p-min", "0.1", "--p-max", "10", "--format", "json", "--quantity", "range"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& rows = j["models"][0]["error_percent"];
+    for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double angle = j["angles"][i], p = j["ps"][k];
+            const Result c = run({"compare", "--v0", "50", "--angle", midair::format_value(angle), "--k", midair::format_value(p / 2500), "--format", "json"});
+            ASSERT_EQ(c.status, 0) << c.err;
+            const auto cj = nlohmann::json::parse(c.out);
+            EXPECT_NEAR(rows[i][k].get<double>(), cj["error_percent"]["range"].get<double>(), 1e-9) << angle << " " << p;
+        }
+    EXPECT_EQ(run({"atlas", "--angles", "2", "--ps", "2", "--format", "csv"}).out.substr(0, 17), "model,angle,p,ran");
+}
+
+TEST(CliAtlas, BadOptions) {
+    expect_error({"atlas", "--model", "exact"}, "--model", "exact");
+    expect_error({"atlas", "--quantity", "speed"}, "--quantity", "speed");
+    expect_error({"atlas", "--angles", "0"}, "--angles", "0");
+    expect_error({"atlas", "--angle-min", "0"}, "--angle-min", "0");
+    expect_error({"atlas", "--angle-max", "95"}, "--angle-max", "95");
+    expect_error({"atlas", "--p-min", "-1"}, "--p-min", "-1");
+    expect_error({"atlas", "--p-max", "1e-5"}, "--p-max", "1e-5");
+    expect_error({"atlas", "--format", "xml"}, "--format", "xml");
+}

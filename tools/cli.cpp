@@ -46,6 +46,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     add_grid_commands(app, commands);
     add_paper_commands(app, commands);
     add_data_commands(app, commands);
+    add_accuracy_commands(app, commands);
 
     std::string names;
     for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.app->get_name();

@@ -3,6 +3,7 @@
 
 #include "midair/air.hpp"
 #include "midair/analytic.hpp"
+#include "midair/atlas.hpp"
 #include "midair/balls.hpp"
 #include "midair/characteristics.hpp"
 #include "midair/chudinov2014.hpp"

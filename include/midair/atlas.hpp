@@ -1,0 +1,77 @@
+// midair/atlas.hpp -- where on the plane of inputs the approximations are good enough: the
+// relative error of each closed-form model (analytic, chudinov2014) against the exact
+// solution over a grid of (theta0, p = k V0^2), and the same for the optimal angle and the
+// maximum range along p.
+//
+// Relative errors of the seven characteristics depend on theta0 and p only (lengths scale
+// with V0^2/g, times with V0/g): the atlas evaluates V0 = 10 m/s, g = 9.81 m/s^2,
+// k = p / V0^2, on the batch paths (solve_batch), the exact model in blocks on all threads.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "midair/model.hpp"
+#include "midair/optimize.hpp"
+
+namespace midair {
+
+struct AtlasSpec {
+    std::vector<Model> models{Model::analytic, Model::chudinov2014};  ///< approximations (is_approximation)
+    std::vector<double> angles;  ///< theta0, degrees (0 < theta0 <= 90); empty: atlas_default_angles()
+    std::vector<double> ps;      ///< p = k V0^2 (> 0); empty: atlas_default_ps()
+    unsigned threads = 0;        ///< 0: all hardware threads
+};
+
+/// The launch the atlas evaluates at each (theta0, p): V0 = atlas_v0, g = atlas_g, k = p / V0^2.
+inline constexpr double atlas_v0 = 10, atlas_g = 9.81;
+
+/// 361 angles evenly from 0.1 to 89.9 deg.
+std::vector<double> atlas_default_angles();
+/// 161 values of p from 1e-4 to 1e4, logarithmically (20 a decade).
+std::vector<double> atlas_default_ps();
+
+/// Index of "the worst of the seven" beside the characteristics' indices 0..6, and of "the
+/// worst of the six that every approximation has" (all but x_as).
+inline constexpr std::size_t atlas_worst = 7, atlas_worst_six = 8;
+
+struct AtlasModel {
+    Model model = Model::analytic;
+    /// Relative error (approximation - exact) / |exact| per cell, row-major [angle][p], for
+    /// each characteristic (index as characteristic_table) and at atlas_worst the largest
+    /// |error| of the characteristics the model has (x_as is absent from chudinov2014: its
+    /// row is empty), at atlas_worst_six the largest |error| of L, x_a, H, T, t_a, theta_d.
+    /// NaN where the approximation or the exact solution is invalid.
+    std::array<std::vector<double>, 9> error;
+    /// Along p: the optimal angle's error (approximation - exact, degrees) and the relative
+    /// error of the maximum range.
+    std::vector<double> optimal_angle_error, max_range_error;
+    std::vector<Optimum> optimum;  ///< the approximation's optimum along p
+};
+
+struct Atlas {
+    std::vector<double> angles, ps;
+    std::vector<AtlasModel> models;
+    std::vector<Optimum> exact_optimum;  ///< along p
+    std::size_t cells() const { return angles.size() * ps.size(); }
+    std::size_t index(std::size_t angle, std::size_t p) const { return angle * ps.size() + p; }
+};
+
+/// Evaluates the atlas; progress(done, total) is called between blocks of launches. Throws
+/// invalid_input for a model that is not an approximation, an angle outside (0, 90] or a p
+/// outside the domain (midair/launch.hpp).
+Atlas accuracy_atlas(const AtlasSpec& spec, const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The largest p of the grid up to which every cell with theta0 in [angle_lo, angle_hi] (and
+/// every smaller p of the grid) has |error| <= tolerance in `quantity` (index as
+/// AtlasModel::error); nullopt when even the smallest p fails.
+std::optional<double> atlas_p_limit(const Atlas& atlas, const AtlasModel& m, std::size_t quantity, double tolerance,
+                                    double angle_lo, double angle_hi);
+
+/// The fraction of the grid's cells with |error| <= tolerance in `quantity`.
+double atlas_fraction_within(const Atlas& atlas, const AtlasModel& m, std::size_t quantity, double tolerance);
+
+}  // namespace midair

@@ -1,0 +1,152 @@
+// The accuracy atlas (midair/atlas.hpp).
+#include "midair/atlas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "midair/batch.hpp"
+#include "midair/characteristics.hpp"
+#include "midair/error.hpp"
+#include "midair/launch.hpp"
+
+namespace midair {
+namespace {
+
+constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
+
+/// The seven outputs of every cell for one model (column-major: output, then cell).
+struct Columns {
+    std::vector<double> v;
+    std::vector<LaneStatus> status;
+    std::size_t n = 0;
+    explicit Columns(std::size_t cells) : v(7 * cells), status(cells), n(cells) {}
+    std::span<double> col(std::size_t c, std::size_t lo, std::size_t len) { return {v.data() + c * n + lo, len}; }
+    double at(std::size_t c, std::size_t i) const { return v[c * n + i]; }
+};
+
+void solve_cells(const std::vector<double>& v0, const std::vector<double>& angle, const std::vector<double>& k, Model m, Columns& out,
+                 unsigned threads, const std::function<void(std::size_t)>& done) {
+    // blocks: progress between them, and each large enough for the threads to pay off
+    const std::size_t block = m == Model::exact ? 4096 : out.n;
+    for (std::size_t lo = 0; lo < out.n; lo += block) {
+        const std::size_t len = std::min(block, out.n - lo);
+        BatchInput in{{v0.data() + lo, len}, {angle.data() + lo, len}, {k.data() + lo, len}, atlas_g};
+        BatchOutput o{out.col(0, lo, len), out.col(1, lo, len), out.col(2, lo, len), out.col(3, lo, len),
+                      out.col(4, lo, len), out.col(5, lo, len), out.col(6, lo, len), {out.status.data() + lo, len}};
+        solve_batch(in, o, m, threads);
+        if (done) done(len);
+    }
+}
+
+}  // namespace
+
+std::vector<double> atlas_default_angles() {
+    std::vector<double> a(361);
+    for (int i = 0; i < 361; ++i) a[i] = 0.1 + (89.9 - 0.1) * i / 360;
+    return a;
+}
+
+std::vector<double> atlas_default_ps() {
+    std::vector<double> p(161);
+    for (int i = 0; i < 161; ++i) p[i] = std::pow(10.0, -4 + 8.0 * i / 160);
+    return p;
+}
+
+Atlas accuracy_atlas(const AtlasSpec& spec, const std::function<void(std::size_t, std::size_t)>& progress) {
+    Atlas a;
+    a.angles = spec.angles.empty() ? atlas_default_angles() : spec.angles;
+    a.ps = spec.ps.empty() ? atlas_default_ps() : spec.ps;
+    for (Model m : spec.models)
+        if (!is_approximation(m))
+            throw invalid_input("model", std::string(to_string(m)), "an approximation: analytic or chudinov2014");
+    for (double th : a.angles)
+        if (!(th > 0 && th <= 90)) throw invalid_input("angle", format_value(th), "a number in (0, 90] (degrees)");
+    for (double p : a.ps) validate(Launch{atlas_v0, 45, p / (atlas_v0 * atlas_v0), atlas_g});
+    if (a.ps.empty() || a.angles.empty()) return a;
+
+    const std::size_t n = a.cells();
+    std::vector<double> v0(n, atlas_v0), angle(n), k(n);
+    for (std::size_t i = 0; i < a.angles.size(); ++i)
+        for (std::size_t j = 0; j < a.ps.size(); ++j) {
+            angle[a.index(i, j)] = a.angles[i];
+            k[a.index(i, j)] = a.ps[j] / (atlas_v0 * atlas_v0);
+        }
+    // progress: exact cells count once, each approximation's cells once, the optima once per p
+    const std::size_t total = n * (1 + spec.models.size()) + a.ps.size() * (1 + spec.models.size());
+    std::size_t done = 0;
+    auto step = [&](std::size_t d) {
+        done += d;
+        if (progress) progress(done, total);
+    };
+
+    Columns exact(n);
+    solve_cells(v0, angle, k, Model::exact, exact, spec.threads, step);
+    for (std::size_t j = 0; j < a.ps.size(); ++j) {
+        a.exact_optimum.push_back(optimal_angle(Launch{atlas_v0, 45, a.ps[j] / (atlas_v0 * atlas_v0), atlas_g}, Model::exact));
+        step(1);
+    }
+    for (Model m : spec.models) {
+        AtlasModel am;
+        am.model = m;
+        Columns c(n);
+        solve_cells(v0, angle, k, m, c, spec.threads, step);
+        const bool has_asymptote = m != Model::chudinov2014;
+        for (std::size_t q = 0; q < 7; ++q)
+            if (q != 6 || has_asymptote) am.error[q].resize(n);
+        am.error[atlas_worst].resize(n);
+        am.error[atlas_worst_six].resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool ok = c.status[i] == LaneStatus::ok && exact.status[i] == LaneStatus::ok;
+            double worst = ok ? 0 : nan_, worst_six = worst;
+            for (std::size_t q = 0; q < 7; ++q) {
+                if (am.error[q].empty()) continue;
+                const double e = exact.at(q, i);
+                const double err = !ok ? nan_ : e == 0 ? (c.at(q, i) == 0 ? 0 : nan_) : (c.at(q, i) - e) / std::fabs(e);
+                am.error[q][i] = err;
+                if (ok) worst = std::isnan(err) ? nan_ : std::max(worst, std::fabs(err));
+                if (ok && q < 6) worst_six = std::isnan(err) ? nan_ : std::max(worst_six, std::fabs(err));
+            }
+            am.error[atlas_worst][i] = worst;
+            am.error[atlas_worst_six][i] = worst_six;
+        }
+        for (std::size_t j = 0; j < a.ps.size(); ++j) {
+            const Optimum o = optimal_angle(Launch{atlas_v0, 45, a.ps[j] / (atlas_v0 * atlas_v0), atlas_g}, m);
+            am.optimum.push_back(o);
+            am.optimal_angle_error.push_back(o.angle - a.exact_optimum[j].angle);
+            am.max_range_error.push_back((o.range - a.exact_optimum[j].range) / a.exact_optimum[j].range);
+            step(1);
+        }
+        a.models.push_back(std::move(am));
+    }
+    return a;
+}
+
+std::optional<double> atlas_p_limit(const Atlas& atlas, const AtlasModel& m, std::size_t quantity, double tolerance, double angle_lo,
+                                    double angle_hi) {
+    const auto& e = m.error.at(quantity);
+    if (e.empty()) return std::nullopt;
+    std::vector<std::size_t> order(atlas.ps.size());
+    for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return atlas.ps[x] < atlas.ps[y]; });
+    std::optional<double> limit;
+    for (std::size_t j : order) {
+        for (std::size_t i = 0; i < atlas.angles.size(); ++i) {
+            if (atlas.angles[i] < angle_lo || atlas.angles[i] > angle_hi) continue;
+            const double v = e[atlas.index(i, j)];
+            if (!(std::fabs(v) <= tolerance)) return limit;
+        }
+        limit = atlas.ps[j];
+    }
+    return limit;
+}
+
+double atlas_fraction_within(const Atlas& atlas, const AtlasModel& m, std::size_t quantity, double tolerance) {
+    const auto& e = m.error.at(quantity);
+    if (e.empty() || atlas.cells() == 0) return 0;
+    std::size_t in = 0;
+    for (double v : e) in += std::fabs(v) <= tolerance;
+    return double(in) / double(e.size());
+}
+
+}  // namespace midair
