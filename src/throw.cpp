@@ -127,6 +127,8 @@ const ThrowInput::Text* input_field(const ThrowInput& in, std::string_view canon
 
 std::string_view input_range(std::string_view canonical) { return rule_of(canonical).range; }
 
+Dimension input_dimension(std::string_view canonical) { return rule_of(canonical).dimension; }
+
 double parse_input(std::string_view canonical, const std::string& text, UnitSystem units, Spelling spelling) {
     const InputRule& rule = rule_of(canonical);
     return parse_quantity(text, rule.dimension, units, canonical, rule.range, spelling);

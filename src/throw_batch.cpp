@@ -1,6 +1,7 @@
 #include "midair/throw_batch.hpp"
 
 #include <algorithm>
+#include <array>
 #include <initializer_list>
 #include <limits>
 #include <new>
@@ -9,14 +10,57 @@
 #include <vector>
 
 namespace midair {
+namespace {
+
+/// One numeric input: its name, its column and its number (the one table of them).
+struct NumericInput {
+    std::string_view name;
+    ThrowColumns::Column ThrowColumns::*column;
+    double ThrowValues::*value;
+};
+constexpr NumericInput numeric[] = {
+    {"v0", &ThrowColumns::v0, &ThrowValues::v0},
+    {"angle", &ThrowColumns::angle, &ThrowValues::angle},
+    {"k", &ThrowColumns::k, &ThrowValues::k},
+    {"vterm", &ThrowColumns::vterm, &ThrowValues::vterm},
+    {"mass", &ThrowColumns::mass, &ThrowValues::mass},
+    {"diameter", &ThrowColumns::diameter, &ThrowValues::diameter},
+    {"cd", &ThrowColumns::cd, &ThrowValues::cd},
+    {"rho", &ThrowColumns::rho, &ThrowValues::rho},
+    {"altitude", &ThrowColumns::altitude, &ThrowValues::altitude},
+    {"temperature", &ThrowColumns::temperature, &ThrowValues::temperature},
+    {"pressure", &ThrowColumns::pressure, &ThrowValues::pressure},
+    {"humidity", &ThrowColumns::humidity, &ThrowValues::humidity},
+    {"g", &ThrowColumns::g, &ThrowValues::g},
+    {"height", &ThrowColumns::height, &ThrowValues::height},
+    {"landing_height", &ThrowColumns::landing_height, &ThrowValues::landing_height},
+    {"wind", &ThrowColumns::wind, &ThrowValues::wind},
+};
+constexpr auto numeric_names = [] {
+    std::array<std::string_view, std::size(numeric)> n{};
+    for (std::size_t i = 0; i < n.size(); ++i) n[i] = numeric[i].name;
+    return n;
+}();
+
+}  // namespace
+
+std::span<const std::string_view> numeric_inputs() { return numeric_names; }
+
+ThrowColumns::Column* column_of(ThrowColumns& columns, std::string_view canonical) {
+    for (const auto& in : numeric)
+        if (in.name == canonical) return &(columns.*in.column);
+    return nullptr;
+}
+
+double* value_of(ThrowValues& values, std::string_view canonical) {
+    for (const auto& in : numeric)
+        if (in.name == canonical) return &(values.*in.value);
+    return nullptr;
+}
 
 std::size_t solve_throws(const ThrowPlan& plan, const ThrowColumns& c, std::size_t n, const BatchOutput& out, unsigned threads) noexcept {
-    const std::initializer_list<std::span<const double>> columns = {c.v0,       c.angle,    c.k,           c.vterm,    c.mass, c.diameter,
-                                                                    c.cd,       c.rho,      c.altitude,    c.temperature,
-                                                                    c.pressure, c.humidity, c.g,           c.height,   c.landing_height,
-                                                                    c.wind};
-    for (auto col : columns)
-        if (col.size() > 1 && col.size() != n) return 0;
+    for (const auto& in : numeric)
+        if ((c.*in.column).size() > 1 && (c.*in.column).size() != n) return 0;
     for (auto s : {out.range.size(), out.apex_x.size(), out.max_height.size(), out.flight_time.size(), out.ascent_time.size(),
                    out.impact_angle.size(), out.asymptote_x.size(), out.status.size()})
         if (s < n) return 0;
@@ -37,11 +81,7 @@ std::size_t solve_throws(const ThrowPlan& plan, const ThrowColumns& c, std::size
                 for (std::size_t j = 0; j < m; ++j) {
                     const std::size_t i = b0 + j;
                     ThrowValues v;
-                    v.v0 = at(c.v0, i, defaults.v0), v.angle = at(c.angle, i, defaults.angle), v.k = at(c.k, i, defaults.k);
-                    v.vterm = at(c.vterm, i, 0), v.mass = at(c.mass, i, 0), v.diameter = at(c.diameter, i, 0), v.cd = at(c.cd, i, 0);
-                    v.rho = at(c.rho, i, 0), v.altitude = at(c.altitude, i, 0), v.temperature = at(c.temperature, i, 0);
-                    v.pressure = at(c.pressure, i, 0), v.humidity = at(c.humidity, i, 0), v.g = at(c.g, i, defaults.g);
-                    v.height = at(c.height, i, 0), v.landing_height = at(c.landing_height, i, 0), v.wind = at(c.wind, i, 0);
+                    for (const auto& in : numeric) v.*in.value = at(c.*in.column, i, defaults.*in.value);
                     const LaneThrow lane = apply(plan, v);
                     v0[j] = lane.launch.v0, angle[j] = lane.launch.angle_deg, k[j] = lane.launch.k;
                     g[j] = lane.launch.g, height[j] = lane.launch.height, wind[j] = lane.launch.wind;

@@ -33,6 +33,9 @@ CASES = {
     "fit": [["--data", "docs/examples/throw.csv"], ["--data", "docs/examples/throw.csv", "--fit-height"], ["--data", "tests/data/line.csv"]],
     "air": [["--altitude", "1200"], ["--temperature", "30", "--pressure", "87520", "--humidity", "40"]],
     "balls": [[], ["--rho", "1.0"]],
+    "spread": [["--v0", "30", "--v0-sd", "0.5", "--angle", "40", "--angle-sd", "2", "--ball", "soccer", "--samples", "2000"],
+               ["--v0", "60mph", "--v0-sd", "2mph", "--angle", "35", "--k", "0.001", "--model", "exact", "--units", "imperial", "--samples", "500"],
+               ["--v0", "30", "--angle", "89", "--angle-sd", "2", "--k", "0.001", "--samples", "1000", "--distribution", "uniform"]],
     "atlas": [["--angles", "5", "--ps", "4"], ["--model", "chudinov2014", "--quantity", "asymptote_x", "--angles", "3", "--ps", "3"],
               ["--model", "analytic", "--quantity", "range", "--angles", "3", "--ps", "3"]],
 }

@@ -295,3 +295,37 @@ TEST(CliAtlas, BadOptions) {
     expect_error({"atlas", "--p-max", "1e-5"}, "--p-max", "1e-5");
     expect_error({"atlas", "--format", "xml"}, "--format", "xml");
 }
+
+// midair spread: a fixed seed gives the same bytes; a zero sd gives solve's numbers; bad
+// standard deviations are refused naming the option and the value as typed.
+TEST(CliSpread, ReproducibleAndExact) {
+    const std::vector<std::string> args{"spread", "--v0", "30", "--v0-sd", "0.5", "--angle", "40", "--angle-sd", "2", "--ball", "soccer",
+                                        "--samples", "20000", "--seed", "7"};
+    for (const char* format : {"text", "json", "csv"}) {
+        auto a = args;
+        a.insert(a.end(), {"--format", format});
+        const Result r1 = run(a), r2 = run(a);
+        ASSERT_EQ(r1.status, 0) << r1.err;
+        EXPECT_EQ(r1.out, r2.out) << format;
+        EXPECT_GT(r1.out.size(), 100u);
+    }
+    const Result z = run({"spread", "--v0", "30", "--v0-sd", "0", "--angle", "40", "--ball", "soccer", "--samples", "10", "--format", "json"});
+    const Result s = run({"solve", "--v0", "30", "--angle", "40", "--ball", "soccer", "--format", "json"});
+    ASSERT_EQ(z.status, 0) << z.err;
+    const auto jz = nlohmann::json::parse(z.out), js = nlohmann::json::parse(s.out);
+    for (const char* k : {"range", "apex_x", "max_height", "flight_time", "ascent_time", "impact_angle", "asymptote_x"}) {
+        EXPECT_EQ(jz["monte_carlo"][k]["mean"], js[k]) << k;
+        EXPECT_EQ(jz["monte_carlo"][k]["q50"], js[k]) << k;
+    }
+    // no spread at all: any model error exceeds it
+    EXPECT_NE(jz["verdict"].get<std::string>().find("exceeds the spread"), std::string::npos) << jz["verdict"];
+}
+
+TEST(CliSpread, BadInput) {
+    expect_error({"spread", "--v0", "30", "--v0-sd", "-1", "--angle", "40", "--k", "0.001"}, "--v0-sd", "-1");
+    expect_error({"spread", "--v0", "30", "--v0-sd", "-2mph", "--angle", "40", "--k", "0.001"}, "--v0-sd", "-2mph");
+    expect_error({"spread", "--v0", "30", "--mass-sd", "0.01", "--angle", "40", "--k", "0.001"}, "--mass-sd", "--mass");
+    expect_error({"spread", "--v0", "30", "--angle", "40", "--k", "0.001", "--samples", "0"}, "--samples", "0");
+    expect_error({"spread", "--v0", "30", "--angle", "40", "--k", "0.001", "--distribution", "cauchy"}, "--distribution", "cauchy");
+    expect_error({"spread", "--v0", "30", "--angle", "40", "--k", "0.001", "--seed", "-3"}, "--seed", "-3");
+}

@@ -1,9 +1,11 @@
-// atlas: how good the approximations are, over the plane of inputs (midair/atlas.hpp).
+// atlas: how good the approximations are, over the plane of inputs (midair/atlas.hpp);
+// spread: whether their error matters next to the uncertainty of the inputs (midair/spread.hpp).
 #include <fmt/format.h>
 
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 
 #include "command.hpp"
 #include "plot.hpp"
@@ -265,9 +267,205 @@ std::string run_atlas(const AtlasOptions& o, Context& ctx) {
     return out;
 }
 
+// ---------------------------------------------------------------- spread
+/// The inputs that may carry a standard deviation (--NAME-sd), canonical names.
+constexpr const char* sd_inputs[] = {"v0", "angle", "k", "vterm", "mass", "diameter", "cd", "rho", "g", "height", "landing_height", "wind"};
+
+struct SpreadOptions {
+    LaunchOptions launch;
+    std::map<std::string, std::optional<std::string>> sd;
+    std::string distribution = "normal", samples = "100000", seed = "1", threads = "0", format = "text";
+    std::optional<std::string> figure;
+};
+
+/// Characteristic c of the result in the output units.
+double display(double v, std::size_t c, UnitSystem u) { return to_display(v, characteristic_table[c].dimension, u); }
+
+std::string verdict(const SpreadResult& r) {
+    const std::string model(to_string(r.nominal.model));
+    if (!r.monte_carlo[0]) return "no accepted samples: no spread to compare with";
+    const double rel = r.monte_carlo[0]->sd / std::fabs(r.monte_carlo[0]->mean);
+    if (r.nominal.model == Model::exact)
+        return fmt::format("the exact model has no model error; the inputs spread L by +-{:.2g} % (1 sd)", 100 * rel);
+    if (!r.model_error[0]) return fmt::format("the inputs spread L by +-{:.2g} % (1 sd); no exact value to compare the model with", 100 * rel);
+    const double e = *r.model_error[0];
+    const std::string head = fmt::format("{} against exact: {:+.2g} % of L; the inputs spread L by +-{:.2g} % (1 sd): ", model, 100 * e, 100 * rel);
+    if (std::fabs(e) <= rel / 3) return head + "the " + model + " model suffices here";
+    if (std::fabs(e) < rel) return head + "the model's error is a sizeable part of the spread: prefer the exact model";
+    return head + "the model's error exceeds the spread: use the exact model";
+}
+
+plot::Figure spread_figure(const SpreadResult& r, const std::string& stem, UnitSystem u) {
+    plot::Figure fig;
+    fig.name = stem;
+    fig.title = fmt::format("Range: {} samples ({} model)", r.accepted, to_string(r.nominal.model));
+    plot::Panel p;
+    p.xlabel = fmt::format("L, {}", unit_of(0, u));
+    p.ylabel = "samples per bin";
+    std::vector<double> L;
+    for (const auto& row : r.samples) L.push_back(display(row[row.size() - 7], 0, u));
+    std::sort(L.begin(), L.end());
+    plot::Series h;
+    h.title = "Monte Carlo";
+    h.style = "boxes fs solid 0.5 lc rgb '#4a78b5'";
+    if (!L.empty()) {
+        const double lo = L[std::size_t(0.001 * double(L.size() - 1))], hi = L[std::size_t(0.999 * double(L.size() - 1))];
+        const int bins = 60;
+        const double w = hi > lo ? (hi - lo) / bins : 1;
+        std::vector<double> count(bins, 0);
+        for (double v : L)
+            if (v >= lo && v <= hi) count[std::min(bins - 1, int((v - lo) / w))] += 1;
+        for (int b = 0; b < bins; ++b) h.rows.push_back({lo + (b + 0.5) * w, count[b]});
+        p.extra = fmt::format("set boxwidth {:.10g}\nset yrange [0:*]\nset offsets 0, 0, graph 0.3, 0\n", w);
+    }
+    p.series = {h};
+    // bars above the histogram, in front of it: the inputs' spread (mean +- 1 sd) and the
+    // model's error (from the exact L to the model's L at the nominal throw)
+    const std::string model(to_string(r.nominal.model));
+    const double at = display(r.at_nominal.range, 0, u);
+    p.extra += fmt::format("set arrow 1 from {0:.10g}, graph 0 to {0:.10g}, graph 1 nohead front lw 2 lc rgb '#d01010'\n", at);
+    p.extra += fmt::format("set label 1 '{} L' at {:.10g}, graph 0.97 left offset 0.5,0 front tc rgb '#d01010'\n", model, at);
+    if (r.monte_carlo[0]) {
+        const double m = display(r.monte_carlo[0]->mean, 0, u), sd = display(r.monte_carlo[0]->sd, 0, u);
+        p.extra += fmt::format("set arrow 2 from {:.10g}, graph 0.90 to {:.10g}, graph 0.90 heads size screen 0.008,90 front lw 3 lc rgb '#204080'\n", m - sd, m + sd);
+        p.extra += fmt::format("set label 2 'inputs: +-1 sd' at {:.10g}, graph 0.93 center front tc rgb '#204080'\n", m);
+    }
+    if (r.model_error[0]) {
+        const double ex = at / (1 + *r.model_error[0]);
+        p.extra += fmt::format("set arrow 3 from {0:.10g}, graph 0 to {0:.10g}, graph 1 nohead front lw 2 dt 2 lc rgb 'black'\n", ex);
+        p.extra += fmt::format("set arrow 4 from {:.10g}, graph 0.82 to {:.10g}, graph 0.82 heads size screen 0.008,90 front lw 3 lc rgb '#d01010'\n", ex, at);
+        p.extra += fmt::format("set label 3 '{}: {:+.2g} % of L' at {:.10g}, graph 0.78 center front tc rgb '#d01010'\n", model, 100 * *r.model_error[0], (ex + at) / 2);
+        p.extra += fmt::format("set label 4 'exact L' at {:.10g}, graph 0.97 right offset -0.5,0 front\n", ex);
+    }
+    fig.panels = {p};
+    return fig;
+}
+
+std::string run_spread(SpreadOptions& o, Context& ctx) {
+    choice("--format", o.format, {"text", "json", "csv"});
+    choice("--distribution", o.distribution, {"normal", "uniform"});
+    SpreadSpec spec;
+    o.launch.input.units = parse_unit_system(o.launch.units);
+    const UnitSystem u = o.launch.input.units;
+    spec.throw_input = o.launch.input;
+    spec.distribution = o.distribution == "normal" ? Distribution::normal : Distribution::uniform;
+    spec.samples = std::size_t(parse_count(o.samples, 1, 10000000, "samples"));
+    spec.seed = std::uint64_t(parse_count(o.seed, 0, 9007199254740991LL, "seed"));
+    spec.threads = unsigned(parse_count(o.threads, 0, 256, "threads"));
+    for (const char* name : sd_inputs) {
+        const auto& text = o.sd[name];
+        if (!text) continue;
+        const std::string sd_name = std::string(name) + "_sd";
+        const double v = parse_input(name, *text, u);
+        if (!(v >= 0) || !std::isfinite(v)) throw invalid_input(sd_name, *text, fmt::format("a finite number >= 0 (the standard deviation of {})", spell(name, Spelling::cli)));
+        spec.uncertain.push_back({name, v});
+    }
+    spec.keep_samples = o.format == "csv" || o.figure.has_value();
+    if (o.figure && plot::find_gnuplot().empty()) throw Failure{plot::missing_gnuplot_message(), ""};
+    SpreadResult r;
+    {
+        std::optional<Progress> bar;
+        r = spread(spec, [&](std::size_t done, std::size_t total) {
+            if (!bar) bar.emplace(ctx, "spread", total);
+            bar->step(done);
+        });
+    }
+    if (o.figure) {
+        const std::filesystem::path path(*o.figure);
+        const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
+        const auto fig = spread_figure(r, path.stem().string(), u);
+        if (std::string err = plot::render(fig, dir, {path.filename().string()}); !err.empty()) throw Failure{fmt::format("--figure = '{}': {}", *o.figure, err), ""};
+    }
+    if (o.format == "csv") {
+        std::string out;
+        for (const auto& in : spec.uncertain) out += in.name + ",";
+        for (std::size_t c = 0; c < 7; ++c) out += std::string(characteristic_table[c].key) + (c < 6 ? "," : "\n");
+        for (const auto& row : r.samples) {
+            for (std::size_t i = 0; i < row.size(); ++i) {
+                const std::size_t c = i + 7 - row.size();
+                const double v = i < spec.uncertain.size() ? to_display(row[i], input_dimension(spec.uncertain[i].name), u) : display(row[i], c, u);
+                out += fmt::format("{}{}", i ? "," : "", std::isinf(v) ? std::string() : fmt::format("{}", v));
+            }
+            out += "\n";
+        }
+        return out;
+    }
+    if (o.format == "json") {
+        json mc = json::object(), lin = json::object(), err = json::object(), corr = json::object(), unc = json::array();
+        for (std::size_t c = 0; c < 7; ++c) {
+            const std::string key(characteristic_table[c].key);
+            const auto& s = r.monte_carlo[c];
+            mc[key] = s ? json{{"mean", display(s->mean, c, u)}, {"sd", display(s->sd, c, u)}, {"q05", display(s->q05, c, u)},
+                               {"q50", display(s->q50, c, u)}, {"q95", display(s->q95, c, u)}}
+                        : json(nullptr);
+            const auto v = value(r.at_nominal, c);
+            lin[key] = v && r.linear_sd[c] ? json{{"value", display(*v, c, u)}, {"sd", display(*r.linear_sd[c], c, u)}} : json(nullptr);
+            err[key] = r.model_error[c] ? json(100 * *r.model_error[c]) : json(nullptr);
+        }
+        for (std::size_t i = 0; i < spec.uncertain.size(); ++i) {
+            const auto& in = spec.uncertain[i];
+            unc.push_back({{"input", in.name}, {"sd", to_display(in.sd, input_dimension(in.name), u)}});
+            corr[in.name] = r.range_correlation.empty() ? json(nullptr) : json(r.range_correlation[i]);
+        }
+        json j{{"model", std::string(to_string(r.nominal.model))}, {"input", input_json(r.nominal.launch, u)}, {"units", units_json(u)},
+               {"uncertain", unc}, {"distribution", o.distribution}, {"samples", spec.samples}, {"seed", spec.seed},
+               {"accepted", r.accepted}, {"rejected", r.rejected}, {"monte_carlo", mc}, {"linearised", lin},
+               {"range_correlation", corr}, {"model_error_percent", err}, {"verdict", verdict(r)}};
+        return j.dump(2) + "\n";
+    }
+    std::string out = fmt::format("midair spread: Monte Carlo ({} samples, {}, seed {}) beside the linearisation\nmodel: {}\ninput: {}\n",
+                                  spec.samples, o.distribution, spec.seed, describe(r.nominal.model, r.nominal.launch), input_line(r.nominal));
+    std::string unc;
+    for (const auto& in : spec.uncertain)
+        unc += fmt::format("{}{} sd {:.6g} {}", unc.empty() ? "" : ", ", in.name, to_display(in.sd, input_dimension(in.name), u),
+                           unit_name(input_dimension(in.name), u));
+    out += fmt::format("uncertain: {}\nsamples: {} accepted, {} rejected (outside the domain or an input's range; never clipped)\n\n",
+                       unc.empty() ? "none" : unc, r.accepted, r.rejected);
+    out += fmt::format("  {:<22}{:<5}{:>12}{:>12}{:>12}{:>12}{:>12}  |{:>12}{:>12}\n", "quantity", "unit", "mean", "sd", "5 %", "50 %", "95 %",
+                       "linear", "lin. sd");
+    for (std::size_t c = 0; c < 7; ++c) {
+        const auto& s = r.monte_carlo[c];
+        const auto v = value(r.at_nominal, c);
+        if (!s || !v) continue;
+        auto f = [&](double x) { return format_significant(display(x, c, u), 7); };
+        out += fmt::format("  {:<22}{:<5}{:>12}{:>12}{:>12}{:>12}{:>12}  |{:>12}{:>12}\n", fmt::format("{} {}", characteristic_table[c].name, characteristic_table[c].symbol),
+                           unit_of(c, u), f(s->mean), f(s->sd), f(s->q05), f(s->q50), f(s->q95), f(*v), r.linear_sd[c] ? f(*r.linear_sd[c]) : "-");
+    }
+    if (!spec.uncertain.empty() && !r.range_correlation.empty()) {
+        out += "\ncorrelation of the range with";
+        for (std::size_t i = 0; i < spec.uncertain.size(); ++i) out += fmt::format("{} {} {:+.3f}", i ? "," : "", spec.uncertain[i].name, r.range_correlation[i]);
+        out += "\n";
+    }
+    out += "\n" + verdict(r) + "\n";
+    return out;
+}
+
 }  // namespace
 
 void add_accuracy_commands(CLI::App& app, Registry& r) {
+    {
+        auto o = std::make_shared<SpreadOptions>();
+        auto* sub = app.add_subcommand("spread", "uncertain inputs: the spread of the seven characteristics (Monte Carlo and linearised), and whether the model's error matters");
+        add_launch_options(sub, o->launch, true);
+        for (const char* name : sd_inputs) {
+            const std::string opt = spell(name, Spelling::cli);
+            add_text(sub, opt + "-sd", o->sd[name], "SD", fmt::format("standard deviation of {} (its units; >= 0)", opt));
+        }
+        sub->add_option("--distribution", o->distribution, "normal (default) | uniform (the same standard deviation: half-width sd*sqrt(3))")->type_name("D");
+        sub->add_option("--samples", o->samples, "Monte Carlo samples, 1..10000000 (default 100000)")->type_name("N");
+        sub->add_option("--seed", o->seed, "seed of the generator (default 1): the same seed gives the same output")->type_name("S");
+        sub->add_option("--threads", o->threads, "threads, 0 = all (default)")->type_name("N");
+        add_format_option(sub, o->format, {"text", "json", "csv"});
+        add_text(sub, "--figure", o->figure, "FILE", "also draw the histogram of the range with the model's and the exact L (.svg, .png, .pdf)");
+        sub->footer("Samples outside the domain (a negative mass, an angle beyond 90 deg) are rejected and counted, never clipped.\n"
+                    "Examples:\n  midair spread --v0 30 --v0-sd 0.5 --angle 40 --angle-sd 2 --ball soccer\n"
+                    "  midair spread --v0 55 --v0-sd 1 --angle 45 --k 0.000625 --k-sd 0.00005 --format json\n"
+                    "  midair spread --v0 40 --v0-sd 1 --angle 30 --vterm 30 --vterm-sd 2 --model exact --figure spread.png\n");
+        r.push_back({sub, [o](Context& ctx) {
+                         ctx.out << run_spread(*o, ctx);
+                         return 0;
+                     }});
+    }
     auto o = std::make_shared<AtlasOptions>();
     auto* sub = app.add_subcommand("atlas", "where the approximations are good: their error against the exact solution over (theta0, p = k V0^2)");
     sub->add_option("--model", o->model, "analytic | chudinov2014 | all (default)")->type_name("MODEL");

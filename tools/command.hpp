@@ -55,7 +55,7 @@ void add_range_commands(CLI::App& app, Registry& r);    // optimal, angles, inve
 void add_grid_commands(CLI::App& app, Registry& r);     // sweep, contour, nomogram
 void add_paper_commands(CLI::App& app, Registry& r);    // paper, plot
 void add_data_commands(CLI::App& app, Registry& r);     // fit, air, balls
-void add_accuracy_commands(CLI::App& app, Registry& r); // atlas
+void add_accuracy_commands(CLI::App& app, Registry& r); // atlas, spread
 
 // ---------------------------------------------------------------- options
 /// An option whose value is kept as typed (nullopt: not given; "" given empty).

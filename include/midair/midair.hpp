@@ -17,6 +17,7 @@
 #include "midair/rk4.hpp"
 #include "midair/version.hpp"
 #include "midair/optimize.hpp"
+#include "midair/spread.hpp"
 #include "midair/sweep.hpp"
 #include "midair/batch.hpp"
 #include "midair/measured.hpp"

@@ -139,6 +139,8 @@ ThrowValues read_values(const ThrowInput& input);
 LaneThrow apply(const ThrowPlan& plan, const ThrowValues& values) noexcept;
 /// The valid range of an input as messages state it ("a finite number > 0 (m/s)").
 std::string_view input_range(std::string_view canonical);
+/// What an input measures (its units): Dimension::speed for "v0", ...
+Dimension input_dimension(std::string_view canonical);
 /// The value of an input in SI from its text and unit (parse errors only), by the same
 /// table of dimensions resolve() reads with: any input name of ThrowInput, or "range".
 double parse_input(std::string_view canonical, const std::string& text, UnitSystem units = UnitSystem::si,

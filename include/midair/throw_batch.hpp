@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 
 #include "midair/batch.hpp"
 #include "midair/throw.hpp"
@@ -24,6 +25,15 @@ struct ThrowColumns {
     Column altitude = {}, temperature = {}, pressure = {}, humidity = {};
     Column g = {}, height = {}, landing_height = {}, wind = {};
 };
+
+/// The numeric inputs by canonical name ("landing_height"), in the order of ThrowColumns:
+/// v0, angle, k, vterm, mass, diameter, cd, rho, altitude, temperature, pressure, humidity,
+/// g, height, landing_height, wind.
+std::span<const std::string_view> numeric_inputs();
+/// The column of a numeric input by its canonical name, or nullptr for any other name.
+ThrowColumns::Column* column_of(ThrowColumns& columns, std::string_view canonical);
+/// The number of a numeric input in the values of one throw, or nullptr for any other name.
+double* value_of(ThrowValues& values, std::string_view canonical);
 
 /// Resolves and solves n lanes on up to `threads` threads (0: all) with the plan's model and
 /// options; returns n, or 0 when a column's size is neither 0, 1 nor n or an output is

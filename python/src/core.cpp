@@ -94,16 +94,10 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 py::tuple solve_many(const Texts& texts, const std::map<std::string, Array>& columns, std::size_t n, unsigned threads) {
     const ThrowPlan p = plan(input_of(texts, "si"));
     ThrowColumns c;
-    std::span<const double>* slots[] = {&c.v0,       &c.angle,    &c.k,    &c.vterm,  &c.mass,           &c.diameter,
-                                        &c.cd,       &c.rho,      &c.altitude, &c.temperature, &c.pressure, &c.humidity,
-                                        &c.g,        &c.height,   &c.landing_height, &c.wind};
-    const char* names[] = {"v0", "angle", "k", "vterm", "mass", "diameter", "cd", "rho", "altitude", "temperature", "pressure", "humidity",
-                           "g", "height", "landing_height", "wind"};
     for (const auto& [name, a] : columns) {
-        bool found = false;
-        for (std::size_t i = 0; i < std::size(names); ++i)
-            if (name == names[i]) *slots[i] = std::span<const double>(a.data(), std::size_t(a.size())), found = true;
-        if (!found) throw invalid_input(name, "", "a numeric argument of midair.solve");
+        ThrowColumns::Column* slot = column_of(c, name);
+        if (!slot) throw invalid_input(name, "", "a numeric argument of midair.solve");
+        *slot = std::span<const double>(a.data(), std::size_t(a.size()));
     }
     std::vector<Array> outs;
     for (int i = 0; i < 7; ++i) outs.emplace_back(py::ssize_t(n));
