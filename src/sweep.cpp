@@ -1,5 +1,7 @@
 #include "midair/sweep.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <barrier>
 #include <cmath>
@@ -18,6 +20,18 @@ double Axis::at(int i) const {
     if (i == count - 1) return stop;  // exactly the end point, no rounding drift
     double f = double(i) / (count - 1);
     return log ? start * std::pow(stop / start, f) : start + (stop - start) * f;
+}
+
+Axis make_axis(std::string_view canonical, double start, double stop, double count, bool log, std::string_view typed, Spelling spelling) {
+    const std::string name = spell(canonical, spelling);
+    if (!(count >= 1 && count <= double(max_axis_count) && count == std::floor(count)))
+        throw invalid_input(std::string(canonical), std::string(typed), "",
+                            fmt::format("{} = '{}': the count must be a whole number in [1, {}]", name, typed, max_axis_count));
+    if (log && !(start > 0 && stop > 0))
+        throw invalid_input(std::string(canonical), std::string(typed), "", fmt::format("{} = '{}': a log axis needs start and stop > 0", name, typed));
+    Axis a;
+    a.start = start, a.stop = stop, a.count = int(count), a.log = log;
+    return a;
 }
 
 void sweep(const SweepSpec& spec, unsigned threads, const std::function<bool(std::span<const SweepPoint>)>& sink) {

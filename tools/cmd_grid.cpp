@@ -34,12 +34,10 @@ Axis parse_axis(const std::string& option, const std::string& text, Dimension d,
     const bool log = parts.back() == "log";
     if (log) parts.pop_back();
     if (parts.size() != 3) throw UsageError{fmt::format("{} = '{}': must be a number or start:stop:count[:log]", option, text)};
-    a.start = parse_quantity(parts[0], d, UnitSystem::si, canonical, range);
-    a.stop = parse_quantity(parts[1], d, UnitSystem::si, canonical, range);
-    a.count = int(parse_count(parts[2], 1, 100000, canonical));
-    a.log = log;
-    if (a.log && !(a.start > 0 && a.stop > 0)) throw UsageError{fmt::format("{} = '{}': a :log axis needs start and stop > 0", option, text)};
-    return a;
+    const double start = parse_quantity(parts[0], d, UnitSystem::si, canonical, range);
+    const double stop = parse_quantity(parts[1], d, UnitSystem::si, canonical, range);
+    const double count = parse_number(parts[2], canonical, fmt::format("a whole number in [1, {}]", max_axis_count));
+    return make_axis(canonical, start, stop, count, log, text, Spelling::cli);
 }
 
 std::string csv_row(const SweepPoint& pt) {

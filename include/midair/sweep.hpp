@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <span>
+#include <string_view>
 
 #include "midair/characteristics.hpp"
 #include "midair/launch.hpp"
@@ -21,6 +22,15 @@ struct Axis {
     bool log = false;
     double at(int i) const;
 };
+
+/// Most values one axis may have (sweep, contour, Python's midair.sweep).
+inline constexpr long long max_axis_count = 100000;
+
+/// An axis by the one rule of every front end: count a whole number in [1, max_axis_count];
+/// a log axis needs start and stop > 0. `typed` is the axis as the user wrote it, for the
+/// message: invalid_input naming the input as `spelling` spells it.
+Axis make_axis(std::string_view canonical, double start, double stop, double count, bool log, std::string_view typed,
+               Spelling spelling = Spelling::cli);
 
 struct SweepSpec {
     Axis v0, angle, k;  ///< angle in degrees

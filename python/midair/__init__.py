@@ -293,11 +293,10 @@ def _axis(name: str, a) -> list:
         raise InvalidInput(f"{name} = {a!r}: must be a number, (start, stop, count) or (start, stop, count, 'log')")
     start, stop = (float(_core.parse_input(name, x, "si")) if isinstance(x, str) else float(x) for x in a[:2])
     count = a[2]
-    if isinstance(count, bool) or not isinstance(count, numbers.Integral) or not 1 <= count <= 100000:
-        raise InvalidInput(f"{name} = {a!r}: count must be a whole number in [1, 100000]")
-    if log and not (start > 0 and stop > 0):
-        raise InvalidInput(f"{name} = {a!r}: a 'log' axis needs start and stop > 0")
-    return [start, stop, int(count), 1 if log else 0]
+    if isinstance(count, bool) or not isinstance(count, numbers.Integral):
+        raise TypeError(f"{name}: the count of {a!r} must be an int")
+    # the axis rule (count range, log axes) is the library's: midair::make_axis
+    return _core.make_axis(name, start, stop, float(count), log, repr(a))
 
 
 def sweep(v0, angle, k, *, g: float = 9.81, model: str = "analytic", step: float = 1e-3, threads: int = 0,

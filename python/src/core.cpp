@@ -318,6 +318,10 @@ PYBIND11_MODULE(_core, m) {
     m.def("table2", &table2_list);
     m.def("sweep_grid", &sweep_grid);
     m.def("axis_values", &axis_values);
+    m.def("make_axis", [](const std::string& name, double start, double stop, double count, bool log, const std::string& typed) {
+        const Axis a = make_axis(name, start, stop, count, log, typed, Spelling::python);
+        return std::vector<double>{a.start, a.stop, double(a.count), a.log ? 1.0 : 0.0};
+    });
     m.def("parse_input", [](const std::string& name, const std::string& text, const std::string& units) {
         return parse_input(name, text, parse_unit_system(units, Spelling::python), Spelling::python);
     });
