@@ -24,7 +24,7 @@
   let trajPlot = null, rangePlot = null, trajSeriesKey = '';
   let pending = 0, pendingStart = 0;
   const timings = [];      // ms from an input event to the finished redraw
-  const computeTimings = [];  // ms of that in the library (exploreJson and JSON.parse)
+  const computeTimings = [];  // ms of that in the library (explore and decoding its answer)
   let anim = null;         // {start, speed, t}: the ball in flight
 
   // ------------------------------------------------------------------ the library
@@ -41,6 +41,23 @@
     } finally {
       v.delete();
     }
+  }
+  /// explore's answer: its JSON with each {"$array": i} replaced by the i-th Float64Array
+  /// (the long columns travel as binary), NaN (an invalid lane) as null (a gap in the plot)
+  function rebuild(r) {
+    return JSON.parse(r.json, (k, v) => {
+      if (v && typeof v === 'object' && '$array' in v) return Array.from(r.arrays[v.$array], (x) => (Number.isNaN(x) ? null : x));
+      return v;
+    });
+  }
+  function explore(request) {
+    const answer = rebuild(M.explore(JSON.stringify(request)));
+    if (answer.error) {
+      const e = new Error(answer.error.message);
+      e.field = answer.error.field;
+      throw e;
+    }
+    return answer;
   }
   function call(fn, request) {
     const answer = JSON.parse(fn(JSON.stringify(request)));
@@ -128,7 +145,7 @@
     let answer;
     try {
       const c0 = performance.now();
-      answer = call(M.exploreJson, req);
+      answer = explore(req);
       computeTimings.push(performance.now() - c0);
     } catch (e) {
       clearMessages();
@@ -498,7 +515,7 @@
     for (const s of p.getAll('keep')) {
       try {
         const request = JSON.parse(s);
-        kept.push({ request, answer: call(M.exploreJson, request), color: KEPT_COLORS[kept.length % KEPT_COLORS.length] });
+        kept.push({ request, answer: explore(request), color: KEPT_COLORS[kept.length % KEPT_COLORS.length] });
       } catch (e) { /* a kept throw that no longer resolves is dropped */ }
     }
   }
@@ -564,7 +581,7 @@
     /// The object `midair solve --format json` prints; throws Error (with .field) for bad input.
     solve: (inputs) => call(M.solveJson, inputs),
     /// Everything the page draws for one throw.
-    explore: (inputs) => call(M.exploreJson, inputs),
+    explore: (inputs) => explore(inputs),
     /// The command line: run(['solve', '--v0', '55', ...]) -> {status, out, err}.
     run,
     version: () => M.version(),

@@ -8,7 +8,8 @@
 //   run(args)       the whole command line in process: {status, out, err}
 //   solve(request)  {inputs as in midair solve, by canonical name ("landing_height")} ->
 //                   the object of `midair solve --format json`
-//   explore(request) everything the explorer page draws for one throw, in one call
+//   explore(request) everything the explorer page draws for one throw, in one call:
+//                   {json, arrays}, the long columns of numbers as Float64Arrays
 //
 // Requests and answers are JSON texts; an error is {"error": {"field", "message"}} where
 // field is the canonical name of the input the library names (the page shows the message
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -106,7 +108,19 @@ constexpr Model page_models[] = {Model::analytic, Model::exact, Model::parabolic
 /// Whether the paper's formulas take this launch (they assume no launch height and no wind).
 bool formulas_apply(const Launch& l) { return l.height == 0 && l.wind == 0; }
 
-json trajectory_json(const Launch& l, Model m, int points, Curve curve, UnitSystem u) {
+/// The long columns of numbers of an answer (trajectories, L(theta0)), handed to JavaScript
+/// as Float64Arrays instead of JSON text: formatting and parsing ~3000 doubles as text cost
+/// more than computing them (measured: 201 points a model took 5 ms of a 10 ms answer in
+/// JSON). In the JSON an array is {"$array": index}; NaN marks a missing value (an invalid lane).
+struct Bulk {
+    std::vector<std::vector<double>> arrays;
+    json add(std::vector<double> a) {
+        arrays.push_back(std::move(a));
+        return json{{"$array", arrays.size() - 1}};
+    }
+};
+
+json trajectory_json(const Launch& l, Model m, int points, Curve curve, UnitSystem u, Bulk& bulk) {
     const Trajectory tr = trajectory(l, m, points, curve);
     json cols = json::array();
     for (auto c : tr.columns) cols.push_back(std::string(c));
@@ -114,24 +128,25 @@ json trajectory_json(const Launch& l, Model m, int points, Curve curve, UnitSyst
     json columns = json::object();
     for (std::size_t i = 0; i < tr.columns.size(); ++i) {
         const std::string_view c = tr.columns[i];
-        json a = json::array();
+        std::vector<double> a;
+        a.reserve(tr.points.size());
         for (const auto& row : tr.points) {
             double v = row[i];
             if (c == "x" || c == "y") v = to_display(v, Dimension::length, u);
             else if (c == "vx" || c == "vy") v = velocity_to_display(v, u);
             a.push_back(v);
         }
-        columns[std::string(c)] = a;
+        columns[std::string(c)] = bulk.add(std::move(a));
     }
     return json{{"formula", tr.formula}, {"columns", cols}, {"values", columns}};
 }
 
 /// L(theta0) at `n` angles evenly spaced over (0, 90) deg (ends excluded: the domain is
 /// 0 < theta0 <= 90 and a vertical throw has L = 0), each model on the batch path.
-json range_curve_json(const Launch& l, int n, UnitSystem u) {
+json range_curve_json(const Launch& l, int n, UnitSystem u, Bulk& bulk) {
     std::vector<double> angle(n), v0(n, l.v0), k(n, l.k), g(n, l.g), height(n, l.height), wind(n, l.wind);
     for (int i = 0; i < n; ++i) angle[i] = 90.0 * (i + 1) / (n + 1);
-    json j{{"angle", angle}};
+    json j{{"angle", bulk.add(angle)}};
     std::vector<double> out(7 * std::size_t(n));
     std::vector<LaneStatus> status(n);
     for (Model m : page_models) {
@@ -143,15 +158,15 @@ json range_curve_json(const Launch& l, int n, UnitSystem u) {
         auto col = [&](int c) { return std::span<double>(out.data() + std::size_t(c) * n, n); };
         BatchOutput o{col(0), col(1), col(2), col(3), col(4), col(5), col(6), status};
         solve_batch(in, o, m, 1);
-        json a = json::array();
+        std::vector<double> a(n);
         for (int i = 0; i < n; ++i)
-            a.push_back(status[i] == LaneStatus::ok ? json(to_display(out[i], Dimension::length, u)) : json(nullptr));
-        j[std::string(to_string(m))] = a;
+            a[i] = status[i] == LaneStatus::ok ? to_display(out[i], Dimension::length, u) : std::numeric_limits<double>::quiet_NaN();
+        j[std::string(to_string(m))] = bulk.add(std::move(a));
     }
     return j;
 }
 
-std::string explore_request(const std::string& text) {
+std::string explore_request(const std::string& text, Bulk& bulk) {
     return answer([&] {
         Request r = request_of(text, {"points", "angles", "target"});
         r.input.model.reset();  // every model is drawn
@@ -177,8 +192,8 @@ std::string explore_request(const std::string& text) {
                 models[name] = cli::characteristics_json(c, u);
                 const Optimum o = optimal_angle(l, m, t.options);
                 optimal[name] = json{{"angle", o.angle}, {"range", to_display(o.range, Dimension::length, u)}};
-                json tr = trajectory_json(l, m, points, Curve::x, u);
-                if (m == Model::analytic) tr["by_time"] = trajectory_json(l, m, points, Curve::t, u);
+                json tr = trajectory_json(l, m, points, Curve::x, u, bulk);
+                if (m == Model::analytic) tr["by_time"] = trajectory_json(l, m, points, Curve::t, u, bulk);
                 trajectories[name] = tr;
             }
             // the formulas' error against exact, per characteristic (as midair compare)
@@ -217,7 +232,7 @@ std::string explore_request(const std::string& text) {
                         {"optimal", optimal},
                         {"target", target},
                         {"trajectories", trajectories},
-                        {"range_curve", range_curve_json(l, angles, u)}};
+                        {"range_curve", range_curve_json(l, angles, u, bulk)}};
         } catch (const invalid_input& e) {
             throw t.explain(e);
         }
@@ -246,6 +261,19 @@ std::string labels_json(const std::string& system) {
     });
 }
 
+/// explore: {json, arrays} with the long columns as Float64Arrays (copies, owned by JS).
+emscripten::val explore_val(const std::string& text) {
+    Bulk bulk;
+    const std::string j = explore_request(text, bulk);
+    emscripten::val arrays = emscripten::val::array();
+    for (const auto& a : bulk.arrays)
+        arrays.call<void>("push", emscripten::val::global("Float64Array").new_(emscripten::typed_memory_view(a.size(), a.data())));
+    emscripten::val o = emscripten::val::object();
+    o.set("json", j);
+    o.set("arrays", arrays);
+    return o;
+}
+
 emscripten::val run_cli(const std::vector<std::string>& args) {
     const cli::Result r = cli::run(args);
     emscripten::val o = emscripten::val::object();
@@ -261,7 +289,7 @@ EMSCRIPTEN_BINDINGS(midair) {
     emscripten::register_vector<std::string>("StringList");
     emscripten::function("run", &run_cli);
     emscripten::function("solveJson", &solve_request);
-    emscripten::function("exploreJson", &explore_request);
+    emscripten::function("explore", &explore_val);
     emscripten::function("labelsJson", &labels_json);
     emscripten::function("cliOption", emscripten::optional_override([](const std::string& canonical) { return spell(canonical, Spelling::cli); }));
     emscripten::function("version", emscripten::optional_override([] { return std::string(midair::version); }));

@@ -336,7 +336,7 @@ test('speed: 100 slider moves, event to finished redraw (benchmark, written to t
   const c = await page.evaluate(() => window.midair.computeTimings.slice(-100));
   assert.equal(t.length, 100);
   const stats = (a) => { const s = [...a].sort((x, y) => x - y); return { median_ms: s[49] / 2 + s[50] / 2, worst_ms: s[99], best_ms: s[0] }; };
-  // event to finished redraw, and the part of it spent in the library (exploreJson + JSON.parse)
+  // event to finished redraw, and the part of it spent in the library (explore + decoding its answer)
   const result = { moves: t.length, ...stats(t), library: stats(c), chromium: await browser.version(), points: 201, angles: 181 };
   writeFileSync(join(artifacts, 'timing.json'), JSON.stringify(result, null, 2) + '\n');
   console.log(`# slider to redraw: median ${result.median_ms.toFixed(2)} ms, worst ${result.worst_ms.toFixed(2)} ms over 100 moves`);
