@@ -294,6 +294,9 @@ TEST(CliAtlas, BadOptions) {
     expect_error({"atlas", "--p-min", "-1"}, "--p-min", "-1");
     expect_error({"atlas", "--p-max", "1e-5"}, "--p-max", "1e-5");
     expect_error({"atlas", "--format", "xml"}, "--format", "xml");
+    expect_error({"atlas", "--mark", "golf:70"}, "--mark", "golf:70");  // without --figures
+    expect_error({"atlas", "--figures", "/nonexistent-midair/x", "--mark", "frisbee:20"}, "--mark", "frisbee");
+    expect_error({"atlas", "--figures", "/nonexistent-midair/x", "--mark", "golf"}, "--mark", "golf");
 }
 
 // midair spread: a fixed seed gives the same bytes; a zero sd gives solve's numbers; bad

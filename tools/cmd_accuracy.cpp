@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <sstream>
 
 #include "command.hpp"
 #include "plot.hpp"
@@ -20,8 +21,38 @@ struct AtlasOptions {
     std::string model = "all", quantity = "worst", angles = "361", ps = "161";
     std::string angle_min = "0.1", angle_max = "89.9", p_min = "1e-4", p_max = "1e4";
     std::string format = "text", threads = "0";
-    std::optional<std::string> figures;
+    std::optional<std::string> figures, marks;
 };
+
+/// A ball at a speed placed on the map: p = k V0^2, k by the library's rules for the ball.
+struct Mark {
+    std::string label;
+    double p = 0;
+};
+
+/// "--mark NAME:V0[,NAME:V0...]": each ball preset (midair balls) at a launch speed (units allowed).
+std::vector<Mark> parse_marks(const std::string& text) {
+    std::vector<Mark> marks;
+    std::stringstream ss(text);
+    for (std::string item; std::getline(ss, item, ',');) {
+        const auto colon = item.find(':');
+        if (colon == std::string::npos || colon == 0 || colon + 1 == item.size())
+            throw UsageError{fmt::format("--mark = '{}': each item must be BALL:V0 (a preset of 'midair balls' and a speed), e.g. golf:70", text)};
+        ThrowInput in;
+        in.ball = item.substr(0, colon);
+        in.v0 = item.substr(colon + 1);
+        in.angle = "45";
+        Throw t;
+        try {
+            t = resolve(in);
+        } catch (const invalid_input& e) {  // the ball or the speed, restated as this option's
+            throw UsageError{fmt::format("--mark = '{}': {}", item, e.what())};
+        }
+        marks.push_back({fmt::format("{} {:g} {}", *in.ball, to_display(t.launch.v0, Dimension::speed, UnitSystem::si), "m/s"),
+                         t.launch.k * t.launch.v0 * t.launch.v0});
+    }
+    return marks;
+}
 
 /// "worst" or a characteristic's key: its index in AtlasModel::error.
 std::size_t quantity_index(const std::string& q) {
@@ -44,7 +75,7 @@ std::string pct(double v) { return std::isnan(v) ? "" : fmt::format("{:.6g}", 10
 
 json optional_number(std::optional<double> v) { return v ? json(*v) : json(nullptr); }
 
-plot::Figure heat_map(const Atlas& a, const AtlasModel& m, std::size_t q) {
+plot::Figure heat_map(const Atlas& a, const AtlasModel& m, std::size_t q, const std::vector<Mark>& marks) {
     const std::string model(to_string(m.model));
     plot::Figure fig;
     fig.name = fmt::format("atlas-{}-{}", model, q == atlas_worst ? "worst" : q == atlas_worst_six ? "worst6" : std::string(characteristic_table[q].key));
@@ -85,6 +116,13 @@ plot::Figure heat_map(const Atlas& a, const AtlasModel& m, std::size_t q) {
             p.extra += fmt::format("set label {} '' at {:g},{:g},1e3 point pt 7 ps 1 lc rgb 'black' front\n", lbl++, p_ball, th);
             if (th == 70.0) p.extra += fmt::format("set label {} '{}' at {:g},{:g},1e3 offset 0.6,0.8 front\n", lbl++, name, p_ball, th);
         }
+    // the balls of --mark: a dotted vertical line at their p (every angle), labelled
+    int arrow = 10;
+    for (const auto& mk : marks) {
+        if (mk.p < a.ps.front() || mk.p > a.ps.back()) continue;
+        p.extra += fmt::format("set arrow {} from {:.10g}, graph 0, 1e3 to {:.10g}, graph 1, 1e3 nohead dt 3 lw 1.5 lc rgb '#202020' front\n", arrow++, mk.p, mk.p);
+        p.extra += fmt::format("set label {} '{}' at {:.10g}, graph 0.02, 1e3 rotate by 90 left offset -0.4,0 front font ',10'\n", lbl++, mk.label, mk.p);
+    }
     // the range of use the 2014 paper states: theta0 <= 70 deg, p <= 1.5 (and V0 <= 50 m/s)
     if (m.model == Model::chudinov2014)
         p.extra += fmt::format("set object 1 rect from {:g},{:g},1e3 to 1.5,70,1e3 front fs empty border lc rgb 'black' lw 2 dt 2\n"
@@ -141,6 +179,8 @@ std::string run_atlas(const AtlasOptions& o, Context& ctx) {
     spec.threads = unsigned(parse_count(o.threads, 0, 256, "threads"));
     for (long long i = 0; i < na; ++i) spec.angles.push_back(na == 1 ? a0 : a0 + (a1 - a0) * double(i) / double(na - 1));
     for (long long j = 0; j < np; ++j) spec.ps.push_back(np == 1 ? p0 : p0 * std::pow(p1 / p0, double(j) / double(np - 1)));
+    const std::vector<Mark> marks = o.marks ? parse_marks(*o.marks) : std::vector<Mark>{};
+    if (o.marks && !o.figures) throw UsageError{fmt::format("--mark = '{}': only with --figures (it places balls on the maps)", *o.marks)};
     if (o.figures) {
         if (o.figures->empty()) throw UsageError{"--figures = '': empty; must be a folder"};
         if (plot::find_gnuplot().empty()) throw Failure{plot::missing_gnuplot_message(), ""};
@@ -161,7 +201,7 @@ std::string run_atlas(const AtlasOptions& o, Context& ctx) {
             throw UsageError{fmt::format("--figures = '{}': cannot create the folder: {}", dir, ec.message())};
         for (const auto& m : a.models) {
             if (m.error[q].empty()) continue;  // x_as of chudinov2014
-            const auto fig = heat_map(a, m, q);
+            const auto fig = heat_map(a, m, q, marks);
             if (std::string err = plot::render(fig, dir, {fig.name + ".png", fig.name + ".svg"}); !err.empty())
                 throw Failure{fmt::format("--figures = '{}': {}", dir, err), ""};
         }
@@ -481,6 +521,7 @@ void add_accuracy_commands(CLI::App& app, Registry& r) {
     add_format_option(sub, o->format, {"text", "csv", "json"});
     add_text(sub, "--figures", o->figures, "DIR",
              "also write a heat map per model (atlas-MODEL-QUANTITY.png/.svg, contours at 0.1, 1, 5, 10 %) and atlas-optimal.png/.svg");
+    add_text(sub, "--mark", o->marks, "BALL:V0,...", "with --figures: place balls of 'midair balls' at launch speeds on the maps (golf:70,soccer:30)");
     sub->footer("Relative errors depend on theta0 and p only (lengths scale with V0^2/g), so the atlas covers every launch.\n"
                 "Examples:\n  midair atlas\n  midair atlas --model analytic --quantity range --format json > atlas.json\n"
                 "  midair atlas --figures docs/figures > /dev/null\n"
