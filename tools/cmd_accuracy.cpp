@@ -14,6 +14,17 @@
 namespace midair::cli {
 namespace {
 
+/// Runs run(progress) with a progress callback for the library's (done, total) reports: the
+/// bar is made at the first report, when the total is known, and closed when run returns.
+template <class F>
+auto with_progress(Context& ctx, const char* what, F&& run) {
+    std::optional<Progress> bar;
+    return run([&](std::size_t done, std::size_t total) {
+        if (!bar) bar.emplace(ctx, what, total);
+        bar->step(done);
+    });
+}
+
 /// The tolerances the atlas reports and draws as contour lines, relative.
 constexpr double atlas_tolerances[] = {0.001, 0.01, 0.05, 0.10};
 
@@ -186,14 +197,7 @@ std::string run_atlas(const AtlasOptions& o, Context& ctx) {
         if (plot::find_gnuplot().empty()) throw Failure{plot::missing_gnuplot_message(), ""};
     }
 
-    Atlas a;
-    {
-        std::optional<Progress> bar;
-        a = accuracy_atlas(spec, [&](std::size_t done, std::size_t total) {
-            if (!bar) bar.emplace(ctx, "atlas", total);
-            bar->step(done);
-        });
-    }
+    const Atlas a = with_progress(ctx, "atlas", [&](const auto& progress) { return accuracy_atlas(spec, progress); });
     if (o.figures) {
         const std::string& dir = *o.figures;
         std::error_code ec;
@@ -402,14 +406,7 @@ std::string run_spread(SpreadOptions& o, Context& ctx) {
     }
     spec.keep_samples = o.format == "csv" || o.figure.has_value();
     if (o.figure && plot::find_gnuplot().empty()) throw Failure{plot::missing_gnuplot_message(), ""};
-    SpreadResult r;
-    {
-        std::optional<Progress> bar;
-        r = spread(spec, [&](std::size_t done, std::size_t total) {
-            if (!bar) bar.emplace(ctx, "spread", total);
-            bar->step(done);
-        });
-    }
+    const SpreadResult r = with_progress(ctx, "spread", [&](const auto& progress) { return spread(spec, progress); });
     if (o.figure) {
         const std::filesystem::path path(*o.figure);
         const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";

@@ -475,7 +475,6 @@
     const args = [];
     for (const [k, v] of Object.entries(req)) {
       if (['units', 'points', 'angles', 'target'].includes(k)) continue;
-      if (model === 'analytic' && ['height', 'landing_height', 'wind'].includes(k) && Number(v) === 0) continue;
       args.push(M.cliOption(k), v);
     }
     return args.concat(['--units', req.units, '--model', model, '--points', String(POINTS)]);
