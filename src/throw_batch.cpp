@@ -76,9 +76,29 @@ std::size_t solve_throws(const ThrowPlan& plan, const ThrowColumns& c, std::size
                 return col.empty() ? fallback : col[col.size() == 1 ? 0 : i];
             };
             const ThrowValues defaults;
+            // k given as k (or no drag, or a paper ball), no air, no landing height: apply()
+            // only copies v0, angle, k, g, height and wind into the Launch (solve_batch checks
+            // the domain), so the columns are copied as they are (~1 ns a lane, apply ~50)
+            using Source = DragProvenance::Source;
+            const bool direct = (plan.drag == Source::none || plan.drag == Source::k || plan.drag == Source::paper_ball) &&
+                                plan.air == ThrowPlan::AirFrom::none && !plan.landing_height;
+            auto copy = [&](std::vector<double>& to, std::span<const double> col, std::size_t b0, std::size_t m, double fallback) {
+                if (col.size() > 1) std::copy_n(col.data() + b0, m, to.data());
+                else std::fill_n(to.data(), m, col.empty() ? fallback : col[0]);
+            };
             for (std::size_t b0 = lo; b0 < hi; b0 += block) {
                 const std::size_t m = std::min(block, hi - b0);
-                for (std::size_t j = 0; j < m; ++j) {
+                if (direct) {
+                    copy(v0, c.v0, b0, m, defaults.v0);
+                    copy(angle, c.angle, b0, m, defaults.angle);
+                    if (plan.drag == Source::k) copy(k, c.k, b0, m, defaults.k);
+                    else std::fill_n(k.data(), m, plan.drag == Source::paper_ball ? plan.paper_k : 0.0);
+                    copy(g, c.g, b0, m, defaults.g);
+                    copy(height, plan.height ? c.height : std::span<const double>{}, b0, m, 0.0);
+                    copy(wind, c.wind, b0, m, defaults.wind);
+                    std::fill_n(bad.data(), m, static_cast<unsigned char>(0));
+                }
+                for (std::size_t j = 0; j < m && !direct; ++j) {
                     const std::size_t i = b0 + j;
                     ThrowValues v;
                     for (const auto& in : numeric) v.*in.value = at(c.*in.column, i, defaults.*in.value);

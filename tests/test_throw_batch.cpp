@@ -65,6 +65,24 @@ TEST(ThrowBatch, EqualsResolveLaneByLane) {
         c.columns = {.v0 = v0, .angle = angle, .temperature = t, .pressure = p, .humidity = rh};
         cases.push_back(c);
     }
+    // k as k (or a paper ball) without air or landing height: the columns are copied to the
+    // batch path as they are instead of lane by lane through apply() (same results required)
+    static const auto kk = at({0.000625, 0.002, 0.022, 0.0005}), one_height = at({1.5});
+    {
+        Case c{"k + height + wind + g, exact (direct copy)", {}, {}};
+        c.text.model = "exact";
+        c.columns = {.v0 = v0, .angle = angle, .k = kk, .g = g, .height = one_height, .wind = wind};
+        cases.push_back(c);
+    }
+    {
+        Case c{"paper ball, one g, rk4 (direct copy)", {}, {}};
+        c.text.model = "rk4";
+        c.text.ball = "tennis";
+        c.text.step = "0.01";
+        static const auto moon = at({1.62});
+        c.columns = {.v0 = v0, .angle = angle, .g = moon};
+        cases.push_back(c);
+    }
     for (auto& c : cases) {
         SCOPED_TRACE(c.name);
         // the text form of the same inputs: given columns as text (lane values)
@@ -77,7 +95,7 @@ TEST(ThrowBatch, EqualsResolveLaneByLane) {
             if (!col.empty()) t = "1";
         };
         const ThrowColumns& k = c.columns;
-        mark(given.v0, k.v0), mark(given.angle, k.angle), mark(given.vterm, k.vterm), mark(given.mass, k.mass);
+        mark(given.v0, k.v0), mark(given.angle, k.angle), mark(given.k, k.k), mark(given.vterm, k.vterm), mark(given.mass, k.mass);
         mark(given.diameter, k.diameter), mark(given.cd, k.cd), mark(given.altitude, k.altitude), mark(given.temperature, k.temperature);
         mark(given.pressure, k.pressure), mark(given.humidity, k.humidity), mark(given.g, k.g), mark(given.height, k.height);
         mark(given.landing_height, k.landing_height), mark(given.wind, k.wind);
@@ -86,7 +104,7 @@ TEST(ThrowBatch, EqualsResolveLaneByLane) {
         ASSERT_EQ(solve_throws(p, k, 4, out.view(), 2), 4u);
         for (std::size_t i = 0; i < 4; ++i) {
             ThrowInput in = c.text;
-            in.v0 = text_of(k.v0, i), in.angle = text_of(k.angle, i), in.vterm = text_of(k.vterm, i), in.mass = text_of(k.mass, i);
+            in.v0 = text_of(k.v0, i), in.angle = text_of(k.angle, i), in.k = text_of(k.k, i), in.vterm = text_of(k.vterm, i), in.mass = text_of(k.mass, i);
             in.diameter = text_of(k.diameter, i), in.cd = text_of(k.cd, i), in.altitude = text_of(k.altitude, i);
             in.temperature = text_of(k.temperature, i), in.pressure = text_of(k.pressure, i), in.humidity = text_of(k.humidity, i);
             in.g = text_of(k.g, i), in.height = text_of(k.height, i), in.landing_height = text_of(k.landing_height, i);
@@ -114,6 +132,19 @@ TEST(ThrowBatch, BadLanesAreNaNAndStatus) {
     for (std::size_t i = 0; i < 5; ++i) {
         EXPECT_EQ(out.status[i], want[i]) << "lane " << i;
         for (int j = 0; j < 7; ++j) EXPECT_EQ(std::isnan(out.o[j][i]), want[i] != LaneStatus::ok) << "lane " << i;
+    }
+    // the same with k given as k (the columns copied as they are): the domain check of the
+    // batch path makes the same lanes NaN + invalid_input (k < 0, v0 = 2e6, a NaN)
+    ThrowInput gk;
+    gk.v0 = gk.angle = gk.k = "1";
+    for (const char* model : {"analytic", "exact"}) {
+        gk.model = model;
+        Out outk(5);
+        ASSERT_EQ(solve_throws(plan(gk), {.v0 = v0, .angle = angle, .k = at({0.002, -0.001, 0.002, 0.002, 0.002})}, 5, outk.view()), 5u);
+        for (std::size_t i = 0; i < 5; ++i) {
+            EXPECT_EQ(outk.status[i], want[i]) << model << " lane " << i;
+            for (int j = 0; j < 7; ++j) EXPECT_EQ(std::isnan(outk.o[j][i]), want[i] != LaneStatus::ok) << model << " lane " << i;
+        }
     }
     ThrowInput one;
     one.v0 = "30", one.angle = "45", one.vterm = "0";
