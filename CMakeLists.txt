@@ -72,6 +72,24 @@ if(MIDAIR_SIMD)
   set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${MIDAIR_SIMD_FLAGS}")
   set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;${MIDAIR_SIMD_FLAGS}")
   target_compile_definitions(midair PRIVATE MIDAIR_HAVE_SIMD)
+  # glibc's vector math library (libmvec, glibc >= 2.35 for log1p/atan/atanh/atan2): faster
+  # than xsimd's for those on these machines at the same accuracy (src/simd_math.hpp)
+  option(MIDAIR_LIBMVEC "Use glibc's libmvec for log1p, atan, atanh, atan2 on SIMD lanes" ON)
+  if(MIDAIR_LIBMVEC)
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_LIBRARIES mvec)
+    set(CMAKE_REQUIRED_FLAGS -mavx512f)
+    check_cxx_source_compiles("#include <immintrin.h>
+      extern \"C\" __m512d _ZGVeN8v_log1p(__m512d); extern \"C\" __m128d _ZGVbN2vv_atan2(__m128d, __m128d);
+      int main(int argc, char**) { __m512d x = _mm512_set1_pd(argc); x = _ZGVeN8v_log1p(x);
+        __m128d y = _mm_set1_pd(argc); y = _ZGVbN2vv_atan2(y, y); return _mm512_cvtsd_f64(x) + _mm_cvtsd_f64(y) > 0; }" MIDAIR_HAVE_LIBMVEC)
+    unset(CMAKE_REQUIRED_LIBRARIES)
+    unset(CMAKE_REQUIRED_FLAGS)
+    if(MIDAIR_HAVE_LIBMVEC)
+      target_compile_definitions(midair PRIVATE MIDAIR_HAVE_LIBMVEC)
+      target_link_libraries(midair PUBLIC mvec)
+    endif()
+  endif()
   target_include_directories(midair SYSTEM PRIVATE ${MIDAIR_XSIMD_INCLUDE})
 endif()
 target_include_directories(midair PUBLIC

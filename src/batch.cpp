@@ -37,28 +37,13 @@ std::atomic<SimdIsa>& current_isa() {
     return isa;
 }
 
-#if defined(MIDAIR_HAVE_SIMD)
-/// tan 89 deg's side of the asymptote (analytic.cpp, Tan89): cos 89 deg, gfun(tan 89 deg)
-struct Tan89 {
-    double cos89, g89, cos1, sin1;
-};
-const Tan89& tan89() {
-    static const Tan89 t = [] {
-        detail::SinCos sc = detail::sincos_deg(89);
-        double v = sc.s / sc.c;
-        detail::SinCos one = detail::sincos_deg(1);
-        return Tan89{sc.c, v / (std::sqrt(1 + v * v) + v) + std::asinh(v), one.c, one.s};
-    }();
-    return t;
-}
-#endif
 
 /// SIMD lanes of the analytic model from lane 0 on; returns how many were done (a multiple
 /// of the width; the rest is for the scalar path)
 std::size_t analytic_simd(SimdIsa isa, const BatchInput& in, const BatchOutput& out, std::size_t lo, std::size_t hi) {
 #if defined(MIDAIR_HAVE_SIMD)
     if (isa == SimdIsa::scalar) return 0;
-    const Tan89& t = tan89();
+    const detail::Tan89& t = detail::tan89_constants();
     constexpr std::size_t block = 1024;  // status bytes per block, on the stack
     unsigned char valid[block];
     std::size_t i = lo;
@@ -69,7 +54,7 @@ std::size_t analytic_simd(SimdIsa isa, const BatchInput& in, const BatchOutput& 
         auto kernel = isa == SimdIsa::avx512 ? detail::analytic_lanes_avx512
                       : isa == SimdIsa::avx2 ? detail::analytic_lanes_avx2
                                              : detail::analytic_lanes_sse2;
-        const std::size_t done = kernel(in.v0.data() + i, in.angle_deg.data() + i, in.k.data() + i, in.g, outs, valid, n, t.cos89, t.g89, t.cos1, t.sin1);
+        const std::size_t done = kernel(in.v0.data() + i, in.angle_deg.data() + i, in.k.data() + i, in.g, outs, valid, n, t);
         for (std::size_t l = 0; l < done; ++l) out.status[i + l] = valid[l] ? LaneStatus::ok : LaneStatus::invalid_input;
         i += done;
         if (done < n) break;  // a tail shorter than the width

@@ -10,10 +10,10 @@
 namespace midair::detail {
 
 std::size_t MIDAIR_SIMD_FN(const double* v0, const double* deg, const double* k, double g, double* const* out, unsigned char* valid,
-                           std::size_t n, double cos89, double g89, double cos1, double sin1) {
+                           std::size_t n, const Tan89& t89) {
     constexpr std::size_t W = xsimd::batch<double, xsimd::MIDAIR_SIMD_ARCH>::size;
     const std::size_t m = n / W * W;
-    MIDAIR_SIMD_NS::analytic_lanes<xsimd::MIDAIR_SIMD_ARCH>(v0, deg, k, g, out, valid, m, cos89, g89, cos1, sin1);
+    MIDAIR_SIMD_NS::analytic_lanes<xsimd::MIDAIR_SIMD_ARCH>(v0, deg, k, g, out, valid, m, t89);
     return m;
 }
 

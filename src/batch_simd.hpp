@@ -5,13 +5,15 @@
 
 #include <cstddef>
 
+#include "analytic_constants.hpp"
+
 namespace midair::detail {
 
 std::size_t analytic_lanes_sse2(const double* v0, const double* deg, const double* k, double g, double* const* out,
-                                unsigned char* valid, std::size_t n, double cos89, double g89, double cos1, double sin1);
+                                unsigned char* valid, std::size_t n, const Tan89& t89);
 std::size_t analytic_lanes_avx2(const double* v0, const double* deg, const double* k, double g, double* const* out,
-                                unsigned char* valid, std::size_t n, double cos89, double g89, double cos1, double sin1);
+                                unsigned char* valid, std::size_t n, const Tan89& t89);
 std::size_t analytic_lanes_avx512(const double* v0, const double* deg, const double* k, double g, double* const* out,
-                                  unsigned char* valid, std::size_t n, double cos89, double g89, double cos1, double sin1);
+                                  unsigned char* valid, std::size_t n, const Tan89& t89);
 
 }  // namespace midair::detail

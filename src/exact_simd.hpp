@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "exact_kernel.hpp"
+#include "simd_math.hpp"
 
 namespace midair::detail::MIDAIR_SIMD_NS {
 
@@ -19,7 +20,7 @@ template <class B>
 struct ExactLanes {
     using M = typename B::batch_bool_type;
 
-    /// asinh(z)/z, the series below |z| = 1/8 (series.hpp asinh_ratio): 12 terms in Horner
+    /// asinh(z)/z for z >= 0, the series below |z| = 1/8 (series.hpp asinh_ratio): 12 terms in Horner
     /// form in z^2 (the tail after them is below 8^-26/27 < 1e-24)
     static B asinh_ratio(const B& z) {
         const M small = xsimd::abs(z) < B(0.125);
@@ -36,8 +37,10 @@ struct ExactLanes {
             r = h;
         }
         if (!xsimd::all(small)) {
+            // asinh(z) = log1p(z + z^2 / (1 + sqrt(1 + z^2))) for z >= 0: a sum of positive
+            // terms, one log1p instead of asinh (about half its cost on these lanes)
             const B zs = xsimd::select(small, B(1.0), z);
-            r = xsimd::select(small, r, xsimd::asinh(zs) / zs);
+            r = xsimd::select(small, r, SimdMath<B>::log1p_integrand(zs + zs * zs / (1 + xsimd::sqrt(1 + zs * zs))) / zs);
         }
         return r;
     }
@@ -72,7 +75,7 @@ struct ExactLanes {
                 const bool by_psi = P.which != ExactPiece::down_phi;
                 const B sp = by_psi ? sc.second : sc.first, cp = by_psi ? sc.first : sc.second;
                 // atanh(sp) = log1p(sp (1 + sp/(1 + cp)) / cp) (angles.hpp atanh_sc)
-                const B at = xsimd::log1p(sp * (1 + sp / (1 + cp)) / cp);
+                const B at = SimdMath<B>::log1p_integrand(sp * (1 + sp / (1 + cp)) / cp);
                 const B den = cp * cp * P.P1 + P.p * P.c0 * P.c0 * (sp + cp * cp * at);
                 const B V2 = P.W2 / den;
                 if (P.which == ExactPiece::tail) {

@@ -9,7 +9,7 @@
 
 #include "midair/midair.hpp"
 #include "reference.hpp"
-#include "series.hpp"
+#include "scalar_math.hpp"
 
 namespace {
 
@@ -144,7 +144,7 @@ TEST(Helpers, AtanRatioBothBranches) {
     for (double m : {-0.9, -0.07, -0.0625, -0.05, -1e-9, 0.0, 1e-9, 0.05, 0.0625, 0.07, 3.0, 1e6}) {
         std::complex<double> b = std::sqrt(std::complex<double>(m));
         double want = m == 0 ? 1.0 : (std::atan(b) / b).real();
-        EXPECT_NEAR(detail::atan_ratio(m), want, 4 * eps * want) << m;
+        EXPECT_NEAR(detail::ScalarAnalytic::atan_ratio(m), want, 4 * eps * want) << m;
     }
 }
 
@@ -153,7 +153,7 @@ TEST(Helpers, LogDividedDifferenceSeries) {
     auto G = [](double a) { return -std::log1p(-a) / a; };
     for (auto [x, y] : {std::pair{0.2, -0.1}, {0.24, 0.1}, {-0.2, -0.05}, {0.1, -0.24}}) {
         double want = (G(x) - G(y)) / (x - y);
-        double got = detail::log_dd_series(x + y, x * y, std::max(std::fabs(x), std::fabs(y)));
+        double got = detail::ScalarAnalytic::log_dd_series(x + y, x * y, std::max(std::fabs(x), std::fabs(y)), true);
         EXPECT_NEAR(got, want, 1e-14) << x << " " << y;
     }
 }

@@ -221,7 +221,10 @@ def test_air_and_sweep():
         midair.air(altitude=20000)
     ds = midair.sweep((10, 60, 6), (5, 85, 9), (0, 0.01, 3), as_xarray=False)
     assert ds["range"].shape == (6, 9, 3)
-    assert ds["range"][2, 4, 1] == midair.solve(ds["v0"][2], ds["angle"][4], k=ds["k"][1]).range
+    # the sweep runs on the batch path (SIMD lanes), the scalar call on the scalar path: the
+    # lane budget of docs/accuracy.md (16 eps in L, tests/test_batch.cpp) applies between them
+    one = midair.solve(ds["v0"][2], ds["angle"][4], k=ds["k"][1]).range
+    assert ds["range"][2, 4, 1] == pytest.approx(one, rel=16 * np.finfo(float).eps, abs=0)
     with pytest.raises(midair.InvalidInput):
         midair.sweep((10, 2e6, 3), 45, 0.001)
 

@@ -1,0 +1,66 @@
+// Internal: the elementary functions of the SIMD kernels (the analytic lanes and the exact
+// model's integrands), one policy for every instruction set, so that the choice of a
+// function source is made in one place. Included inside the including file's own
+// namespace (MIDAIR_SIMD_NS, see batch_isa.inc).
+//
+// Sources, per function (docs/performance.md has the measurements behind the choice):
+//  * xsimd 8.1 for sqrt, sincos and everything when built without libmvec;
+//  * glibc's vector math library libmvec (glibc >= 2.35: _ZGVbN2v_log1p and friends for
+//    SSE, _ZGVdN4v_ for AVX2, _ZGVeN8v_ for AVX-512) for MIDAIR_LIBMVEC_FUNCTIONS, where it
+//    is faster at the same accuracy budget (tests/test_batch.cpp holds every lane against
+//    the scalar code and the 80-digit reference).
+#pragma once
+
+#include <xsimd/xsimd.hpp>
+
+#include <immintrin.h>
+
+namespace midair::detail::MIDAIR_SIMD_NS {
+
+#if defined(MIDAIR_HAVE_LIBMVEC)
+// The vector-ABI names of glibc's libmvec for this translation unit's vector width.
+#if defined(__AVX512F__)
+#define MIDAIR_MVEC(name, n) _ZGVeN8##n##_##name
+using mvec_reg = __m512d;
+#elif defined(__AVX2__)
+#define MIDAIR_MVEC(name, n) _ZGVdN4##n##_##name
+using mvec_reg = __m256d;
+#else
+#define MIDAIR_MVEC(name, n) _ZGVbN2##n##_##name
+using mvec_reg = __m128d;
+#endif
+extern "C" {
+mvec_reg MIDAIR_MVEC(log1p, v)(mvec_reg);
+mvec_reg MIDAIR_MVEC(atan, v)(mvec_reg);
+mvec_reg MIDAIR_MVEC(atanh, v)(mvec_reg);
+mvec_reg MIDAIR_MVEC(atan2, vv)(mvec_reg, mvec_reg);
+}
+#endif
+
+/// The kernels' calls on a batch B: masks are batch_bool, a switch is select().
+template <class B>
+struct SimdMath {
+    using mask = typename B::batch_bool_type;
+    static bool any(const mask& m) { return xsimd::any(m); }
+    static bool all(const mask& m) { return xsimd::all(m); }
+    static B sel(const mask& m, const B& a, const B& b) { return xsimd::select(m, a, b); }
+    static B abs(const B& x) { return xsimd::abs(x); }
+    static B sqrt(const B& x) { return xsimd::sqrt(x); }
+    /// xsimd's log1p (0.8 ulp) where a result inherits the call's ulps (the analytic lanes)
+    static B log1p(const B& x) { return xsimd::log1p(x); }
+#if defined(MIDAIR_HAVE_LIBMVEC)
+    /// libmvec's log1p (up to 2 ulp, about twice as fast) inside a quadrature's integrand,
+    /// where the rule averages the calls' rounding (the exact model's integrands)
+    static B log1p_integrand(const B& x) { return B(MIDAIR_MVEC(log1p, v)(x)); }
+    static B atan(const B& x) { return B(MIDAIR_MVEC(atan, v)(x)); }
+    static B atanh(const B& x) { return B(MIDAIR_MVEC(atanh, v)(x)); }
+    static B atan2(const B& y, const B& x) { return B(MIDAIR_MVEC(atan2, vv)(y, x)); }
+#else
+    static B log1p_integrand(const B& x) { return xsimd::log1p(x); }
+    static B atan(const B& x) { return xsimd::atan(x); }
+    static B atanh(const B& x) { return xsimd::atanh(x); }
+    static B atan2(const B& y, const B& x) { return xsimd::atan2(y, x); }
+#endif
+};
+
+}  // namespace midair::detail::MIDAIR_SIMD_NS
