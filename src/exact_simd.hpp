@@ -20,7 +20,7 @@ template <class B>
 struct ExactLanes {
     using M = typename B::batch_bool_type;
 
-    /// asinh(z)/z for z >= 0, the series below |z| = 1/8 (series.hpp asinh_ratio): 12 terms in Horner
+    /// asinh(z)/z, the series below |z| = 1/8 (series.hpp asinh_ratio): 12 terms in Horner
     /// form in z^2 (the tail after them is below 8^-26/27 < 1e-24)
     static B asinh_ratio(const B& z) {
         const M small = xsimd::abs(z) < B(0.125);
@@ -37,10 +37,8 @@ struct ExactLanes {
             r = h;
         }
         if (!xsimd::all(small)) {
-            // asinh(z) = log1p(z + z^2 / (1 + sqrt(1 + z^2))) for z >= 0: a sum of positive
-            // terms, one log1p instead of asinh (about half its cost on these lanes)
             const B zs = xsimd::select(small, B(1.0), z);
-            r = xsimd::select(small, r, SimdMath<B>::log1p_integrand(zs + zs * zs / (1 + xsimd::sqrt(1 + zs * zs))) / zs);
+            r = xsimd::select(small, r, SimdMath<B>::asinh(zs) / zs);
         }
         return r;
     }

@@ -4,11 +4,13 @@
 // namespace (MIDAIR_SIMD_NS, see batch_isa.inc).
 //
 // Sources, per function (docs/performance.md has the measurements behind the choice):
-//  * xsimd 8.1 for sqrt, sincos and everything when built without libmvec;
-//  * glibc's vector math library libmvec (glibc >= 2.35: _ZGVbN2v_log1p and friends for
-//    SSE, _ZGVdN4v_ for AVX2, _ZGVeN8v_ for AVX-512) for MIDAIR_LIBMVEC_FUNCTIONS, where it
-//    is faster at the same accuracy budget (tests/test_batch.cpp holds every lane against
-//    the scalar code and the 80-digit reference).
+//  * xsimd 8.1: sqrt, sincos, atan2, the analytic lanes' log1p, and everything when built
+//    without libmvec (-DMIDAIR_LIBMVEC=OFF or an older glibc);
+//  * glibc's vector math library libmvec (glibc >= 2.35: _ZGVbN2v_ names for SSE2,
+//    _ZGVdN4v_ for AVX2, _ZGVeN8v_ for AVX-512): atan, atanh, and log1p and asinh inside the
+//    exact model's integrands, each 1.9-2.9x faster than xsimd's (bench/simd_functions.cpp).
+// tests/test_batch.cpp and tests/test_exact.cpp hold every lane against the scalar code
+// and the high-precision references on every instruction set.
 #pragma once
 
 #include <xsimd/xsimd.hpp>
@@ -33,7 +35,7 @@ extern "C" {
 mvec_reg MIDAIR_MVEC(log1p, v)(mvec_reg);
 mvec_reg MIDAIR_MVEC(atan, v)(mvec_reg);
 mvec_reg MIDAIR_MVEC(atanh, v)(mvec_reg);
-mvec_reg MIDAIR_MVEC(atan2, vv)(mvec_reg, mvec_reg);
+mvec_reg MIDAIR_MVEC(asinh, v)(mvec_reg);
 }
 #endif
 
@@ -54,13 +56,15 @@ struct SimdMath {
     static B log1p_integrand(const B& x) { return B(MIDAIR_MVEC(log1p, v)(x)); }
     static B atan(const B& x) { return B(MIDAIR_MVEC(atan, v)(x)); }
     static B atanh(const B& x) { return B(MIDAIR_MVEC(atanh, v)(x)); }
-    static B atan2(const B& y, const B& x) { return B(MIDAIR_MVEC(atan2, vv)(y, x)); }
+    static B asinh(const B& x) { return B(MIDAIR_MVEC(asinh, v)(x)); }
 #else
     static B log1p_integrand(const B& x) { return xsimd::log1p(x); }
     static B atan(const B& x) { return xsimd::atan(x); }
     static B atanh(const B& x) { return xsimd::atanh(x); }
-    static B atan2(const B& y, const B& x) { return xsimd::atan2(y, x); }
+    static B asinh(const B& x) { return xsimd::asinh(x); }
 #endif
+    /// xsimd's: libmvec's atan2 measured slower here (26 against 19 ns a vector of 8)
+    static B atan2(const B& y, const B& x) { return xsimd::atan2(y, x); }
 };
 
 }  // namespace midair::detail::MIDAIR_SIMD_NS
