@@ -4,11 +4,12 @@
 // namespace (MIDAIR_SIMD_NS, see batch_isa.inc).
 //
 // Sources, per function (docs/performance.md has the measurements behind the choice):
-//  * xsimd 8.1: sqrt, sincos, atan2, the analytic lanes' log1p, and everything when built
-//    without libmvec (-DMIDAIR_LIBMVEC=OFF or an older glibc);
+//  * xsimd 8.1: sqrt, sincos, the analytic lanes' log1p (0.8 ulp against libmvec's 1.9),
+//    and everything when built without libmvec (-DMIDAIR_LIBMVEC=OFF or an older glibc);
 //  * glibc's vector math library libmvec (glibc >= 2.35: _ZGVbN2v_ names for SSE2,
-//    _ZGVdN4v_ for AVX2, _ZGVeN8v_ for AVX-512): atan, atanh, and log1p and asinh inside the
-//    exact model's integrands, each 1.9-2.9x faster than xsimd's (bench/simd_functions.cpp).
+//    _ZGVdN4v_ for AVX2, _ZGVeN8v_ for AVX-512): atan, atanh, atan2, and log1p and asinh
+//    inside the exact model's integrands, each 1.8-2.7x faster than xsimd's
+//    (bench/simd_functions.cpp; docs/performance.md has the table).
 // tests/test_batch.cpp and tests/test_exact.cpp hold every lane against the scalar code
 // and the high-precision references on every instruction set.
 #pragma once
@@ -36,6 +37,7 @@ mvec_reg MIDAIR_MVEC(log1p, v)(mvec_reg);
 mvec_reg MIDAIR_MVEC(atan, v)(mvec_reg);
 mvec_reg MIDAIR_MVEC(atanh, v)(mvec_reg);
 mvec_reg MIDAIR_MVEC(asinh, v)(mvec_reg);
+mvec_reg MIDAIR_MVEC(atan2, vv)(mvec_reg, mvec_reg);
 }
 #endif
 
@@ -57,14 +59,14 @@ struct SimdMath {
     static B atan(const B& x) { return B(MIDAIR_MVEC(atan, v)(x)); }
     static B atanh(const B& x) { return B(MIDAIR_MVEC(atanh, v)(x)); }
     static B asinh(const B& x) { return B(MIDAIR_MVEC(asinh, v)(x)); }
+    static B atan2(const B& y, const B& x) { return B(MIDAIR_MVEC(atan2, vv)(y, x)); }
 #else
     static B log1p_integrand(const B& x) { return xsimd::log1p(x); }
     static B atan(const B& x) { return xsimd::atan(x); }
     static B atanh(const B& x) { return xsimd::atanh(x); }
     static B asinh(const B& x) { return xsimd::asinh(x); }
-#endif
-    /// xsimd's: libmvec's atan2 measured slower here (26 against 19 ns a vector of 8)
     static B atan2(const B& y, const B& x) { return xsimd::atan2(y, x); }
+#endif
 };
 
 }  // namespace midair::detail::MIDAIR_SIMD_NS
