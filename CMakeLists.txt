@@ -72,9 +72,9 @@ if(MIDAIR_SIMD)
   set_source_files_properties(src/batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${MIDAIR_SIMD_FLAGS}")
   set_source_files_properties(src/batch_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;${MIDAIR_SIMD_FLAGS}")
   target_compile_definitions(midair PRIVATE MIDAIR_HAVE_SIMD)
-  # glibc's vector math library (libmvec, glibc >= 2.35 for log1p/atan/atanh/atan2): faster
-  # than xsimd's for those on these machines at the same accuracy (src/simd_math.hpp)
-  option(MIDAIR_LIBMVEC "Use glibc's libmvec for log1p, atan, atanh, atan2 on SIMD lanes" ON)
+  # glibc's vector math library (libmvec, glibc >= 2.35): faster than xsimd's for the
+  # functions src/simd_math.hpp takes from it, at the same accuracy (docs/performance.md)
+  option(MIDAIR_LIBMVEC "Use glibc's libmvec for some elementary functions on SIMD lanes (src/simd_math.hpp)" ON)
   if(MIDAIR_LIBMVEC)
     include(CheckCXXSourceCompiles)
     set(CMAKE_REQUIRED_LIBRARIES mvec)

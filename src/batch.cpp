@@ -7,7 +7,6 @@
 #include <thread>
 #include <vector>
 
-#include "angles.hpp"
 #include "batch_simd.hpp"
 #include "midair/characteristics.hpp"
 #include "midair/error.hpp"
@@ -36,7 +35,6 @@ std::atomic<SimdIsa>& current_isa() {
     static std::atomic<SimdIsa> isa{best_isa()};
     return isa;
 }
-
 
 /// SIMD lanes of the analytic model from lane 0 on; returns how many were done (a multiple
 /// of the width; the rest is for the scalar path)

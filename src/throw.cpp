@@ -311,6 +311,12 @@ LaneThrow apply(const ThrowPlan& p, const ThrowValues& v) noexcept {
     return out;
 }
 
+bool apply_copies(const ThrowPlan& p) noexcept {
+    using Source = DragProvenance::Source;
+    return (p.drag == Source::none || p.drag == Source::k || p.drag == Source::paper_ball) && p.air == ThrowPlan::AirFrom::none &&
+           !p.landing_height;
+}
+
 Throw resolve(const ThrowInput& in, const ThrowRules& rules) {
     const Reader r{in};
     const ThrowValues v = read_values(in);

@@ -76,12 +76,11 @@ std::size_t solve_throws(const ThrowPlan& plan, const ThrowColumns& c, std::size
                 return col.empty() ? fallback : col[col.size() == 1 ? 0 : i];
             };
             const ThrowValues defaults;
-            // k given as k (or no drag, or a paper ball), no air, no landing height: apply()
-            // only copies v0, angle, k, g, height and wind into the Launch (solve_batch checks
-            // the domain), so the columns are copied as they are (~1 ns a lane, apply ~50)
+            // where apply() only copies (k given as k, a paper ball or none; no air, no landing
+            // height) the columns are copied as they are, ~1 ns a lane against apply's ~50
+            // (solve_batch checks the domain, as for any Launch)
             using Source = DragProvenance::Source;
-            const bool direct = (plan.drag == Source::none || plan.drag == Source::k || plan.drag == Source::paper_ball) &&
-                                plan.air == ThrowPlan::AirFrom::none && !plan.landing_height;
+            const bool direct = apply_copies(plan);
             auto copy = [&](std::vector<double>& to, std::span<const double> col, std::size_t b0, std::size_t m, double fallback) {
                 if (col.size() > 1) std::copy_n(col.data() + b0, m, to.data());
                 else std::fill_n(to.data(), m, col.empty() ? fallback : col[0]);
@@ -97,15 +96,16 @@ std::size_t solve_throws(const ThrowPlan& plan, const ThrowColumns& c, std::size
                     copy(height, plan.height ? c.height : std::span<const double>{}, b0, m, 0.0);
                     copy(wind, c.wind, b0, m, defaults.wind);
                     std::fill_n(bad.data(), m, static_cast<unsigned char>(0));
-                }
-                for (std::size_t j = 0; j < m && !direct; ++j) {
-                    const std::size_t i = b0 + j;
-                    ThrowValues v;
-                    for (const auto& in : numeric) v.*in.value = at(c.*in.column, i, defaults.*in.value);
-                    const LaneThrow lane = apply(plan, v);
-                    v0[j] = lane.launch.v0, angle[j] = lane.launch.angle_deg, k[j] = lane.launch.k;
-                    g[j] = lane.launch.g, height[j] = lane.launch.height, wind[j] = lane.launch.wind;
-                    bad[j] = !lane.bad.empty();
+                } else {
+                    for (std::size_t j = 0; j < m; ++j) {
+                        const std::size_t i = b0 + j;
+                        ThrowValues v;
+                        for (const auto& in : numeric) v.*in.value = at(c.*in.column, i, defaults.*in.value);
+                        const LaneThrow lane = apply(plan, v);
+                        v0[j] = lane.launch.v0, angle[j] = lane.launch.angle_deg, k[j] = lane.launch.k;
+                        g[j] = lane.launch.g, height[j] = lane.launch.height, wind[j] = lane.launch.wind;
+                        bad[j] = !lane.bad.empty();
+                    }
                 }
                 auto first = [m](std::vector<double>& x) { return std::span<const double>(x.data(), m); };
                 BatchInput in{first(v0), first(angle), first(k), defaults.g};

@@ -137,6 +137,10 @@ ThrowPlan plan(const ThrowInput& input, const ThrowRules& rules = {});
 ThrowValues read_values(const ThrowInput& input);
 /// One lane under a plan. Never throws.
 LaneThrow apply(const ThrowPlan& plan, const ThrowValues& values) noexcept;
+/// True when apply() under this plan only copies v0, angle, g, height and wind into the
+/// Launch and sets k to the given k, the paper ball's k or 0 (no range it checks, no air):
+/// then array front ends may hand their columns to the batch path as they are.
+bool apply_copies(const ThrowPlan& plan) noexcept;
 /// The valid range of an input as messages state it ("a finite number > 0 (m/s)").
 std::string_view input_range(std::string_view canonical);
 /// What an input measures (its units): Dimension::speed for "v0", ...
