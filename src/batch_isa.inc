@@ -17,8 +17,8 @@ std::size_t MIDAIR_SIMD_FN(const double* v0, const double* deg, const double* k,
     return m;
 }
 
-void MIDAIR_SIMD_EXACT_FN(const ExactPiece& P, double a, double b, const double* xn, const double* wn, double* out) {
-    MIDAIR_SIMD_NS::exact_piece<xsimd::MIDAIR_SIMD_ARCH>(P, a, b, xn, wn, out);
+void MIDAIR_SIMD_EXACT_FN(const ExactPiece& P, double a, double b, const double* xn, const double* wn, int n, double* out) {
+    MIDAIR_SIMD_NS::exact_piece<xsimd::MIDAIR_SIMD_ARCH>(P, a, b, xn, wn, n, out);
 }
 
 }  // namespace midair::detail

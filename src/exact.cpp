@@ -27,7 +27,7 @@
 #include "exact_kernel.hpp"
 #include "midair/batch.hpp"
 #include "midair/error.hpp"
-#include "series.hpp"
+#include "scalar_math.hpp"
 
 namespace midair {
 namespace {
@@ -37,22 +37,20 @@ constexpr double rad2deg = 180 / pi;
 
 using detail::atanh_sc;
 
-/// f[u, v] = (f(v) - f(u)) / (v - u) for 0 <= u <= v, f(u) = u sqrt(1 + u^2) + asinh(u).
-double f_divdiff(double u, double v) {
-    double Su = std::sqrt(1 + u * u), Sv = std::sqrt(1 + v * v);
-    double first = (u + v) * (1 + u * u + v * v) / (v * Sv + u * Su);
-    double sigma = (u + v) / (v * Su + u * Sv);
-    return first + sigma * detail::asinh_ratio((v - u) * sigma);
-}
-
-// Quadrature: a fixed 16-point Gauss-Legendre rule (Boost's nodes) on pieces
-// graded geometrically away from the nearest singularity s of the integrand (a complex
-// zero of Den just off the real axis, or the logarithmic point at -90 deg): each piece is
-// no longer than its distance to s. An n-point rule converges like rho^(-2n), rho the
-// Bernstein ellipse parameter; distance >= length gives rho >= 2 + sqrt(5) = 4.24 and
-// rho^(-32) < 1e-20, far below rounding. The integrands of one interval are evaluated in
-// one pass, sharing V(theta). (tests/test_exact_reference.cpp measures the result.)
+// Quadrature: fixed Gauss-Legendre rules (Boost's nodes) on pieces graded geometrically
+// away from the nearest singular point s of the integrand (a complex zero of Den just off
+// the real axis, or the logarithmic point at -90 deg): each piece is no longer than its
+// distance d to s. An n-point rule converges like rho^(-2n), rho the Bernstein ellipse
+// parameter of s. Scaled to [-1, 1], a point at distance >= length = 2 half-lengths from
+// the piece lies outside the ellipse of rho = 2 + sqrt(5) = 4.24 (the worst direction is
+// broadside, 2i), so 16 nodes give rho^(-32) < 1e-20, far below rounding. A piece of at most
+// d/4 (Newton's steps, the bracket's) has s at >= 8 half-lengths, rho >= 8 + sqrt(65) = 16.1,
+// and 8 nodes give rho^(-16) < 1e-19: the same guarantee for half the evaluations, wherever
+// the distance to every singular point is known (the descent's pieces between iterates). The
+// integrands of one interval are evaluated in one pass (exact_integrand.hpp), sharing
+// V(theta). (tests/test_exact_reference.cpp measures the result.)
 using GL = boost::math::quadrature::gauss<double, detail::gl_nodes>;
+using GLshort = boost::math::quadrature::gauss<double, detail::gl_nodes_short>;
 
 struct V3 {
     double x = 0, y = 0, t = 0;
@@ -76,48 +74,64 @@ detail::ExactPieceFn simd_piece() {
 #endif
 }
 
-/// Boost's nodes and weights with both signs listed, for the SIMD kernels
+/// A rule's nodes and weights with both signs listed (for the SIMD kernels and the scalar loop)
+template <int N>
 struct Nodes {
-    double x[detail::gl_nodes], w[detail::gl_nodes];
+    double x[N], w[N];
 };
-const Nodes& nodes() {
-    static const Nodes n = [] {
-        Nodes r{};
-        constexpr std::size_t h = detail::gl_nodes / 2;
-        for (std::size_t i = 0; i < h; ++i) {
-            r.x[i] = GL::abscissa()[i], r.x[h + i] = -GL::abscissa()[i];
-            r.w[i] = r.w[h + i] = GL::weights()[i];
-        }
-        return r;
-    }();
+template <int N, class Rule>
+Nodes<N> both_signs() {
+    Nodes<N> r{};
+    constexpr int h = N / 2;
+    for (int i = 0; i < h; ++i) {
+        r.x[i] = Rule::abscissa()[i], r.x[h + i] = -Rule::abscissa()[i];
+        r.w[i] = r.w[h + i] = Rule::weights()[i];
+    }
+    return r;
+}
+const Nodes<detail::gl_nodes>& nodes_long() {
+    static const auto n = both_signs<detail::gl_nodes, GL>();
+    return n;
+}
+const Nodes<detail::gl_nodes_short>& nodes_short() {
+    static const auto n = both_signs<detail::gl_nodes_short, GLshort>();
     return n;
 }
 
-/// The Gauss-Legendre rule on [a, b] with Boost's gl_nodes nodes (even: they come in pairs
-/// +-x, none at the centre). With `lanes` (the same integrand described for
-/// the SIMD kernels) and a SIMD instruction set in use, the values are computed on
-/// vector lanes instead (exact_simd.hpp): the same integrand to an ulp or two.
-template <class F>
-V3 gauss_legendre(F f, double a, double b, const detail::ExactPiece* lanes = nullptr) {
-    if (lanes) {
-        if (auto fn = simd_piece()) {
-            double o[3];
-            fn(*lanes, a, b, nodes().x, nodes().w, o);
-            return {o[0], o[1], o[2]};
-        }
+/// The integrands P at one point (exact_integrand.hpp on double)
+V3 integrand(const detail::ExactPiece& P, double t) {
+    V3 f;
+    detail::ScalarExact::eval(P, t, f.x, f.y, f.t);
+    return f;
+}
+
+/// The Gauss-Legendre rule on [a, b] for the integrands P, d the distance from [a, b] to the
+/// nearest of all the integrands' singular points when the caller knows them all (0 when
+/// not): 16 nodes, or 8 when b - a <= d/4 (the bound above). The values are computed on
+/// vector lanes when a SIMD instruction set is in use (exact_simd.hpp), by the same source
+/// on double otherwise.
+V3 gauss_legendre(const detail::ExactPiece& P, double a, double b, double d = 0) {
+    const bool is_short = b - a <= 0.25 * d;
+    const int n = is_short ? detail::gl_nodes_short : detail::gl_nodes;
+    const double* x = is_short ? nodes_short().x : nodes_long().x;
+    const double* w = is_short ? nodes_short().w : nodes_long().w;
+    if (auto fn = simd_piece()) {
+        double o[3];
+        fn(P, a, b, x, w, n, o);
+        return {o[0], o[1], o[2]};
     }
-    const auto& x = GL::abscissa();
-    const auto& w = GL::weights();
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);
     V3 sum;
-    for (std::size_t i = 0; i < x.size(); ++i) sum += (f(c + h * x[i]) + f(c - h * x[i])) * w[i];
+    for (int i = 0; i < n; ++i) sum += integrand(P, c + h * x[i]) * w[i];
     return sum * h;
 }
 
-/// Integral of f over [a, b], pieces graded away from the singular point s outside the
-/// interval (s <= a: pieces grow from a; s >= b: they grow from b).
-template <class F>
-V3 graded(F f, double a, double b, double s, const detail::ExactPiece* lanes = nullptr) {
+/// Integral of P's integrands over [a, b], pieces graded away from the singular point s
+/// outside the interval (s <= a: pieces grow from a; s >= b: they grow from b). Every piece
+/// takes the 16-node rule: s is the nearest singular point only near the end it grows from
+/// (the piece clipped at the other end may lie nearer to another one: 8 nodes measurably
+/// lost digits there, x_as 1e-13 -> 3.5e-11).
+V3 graded(const detail::ExactPiece& P, double a, double b, double s) {
     V3 sum;
     if (!(b > a)) return sum;
     const double min_len = (b - a) * 1e-12;  // s on the interval's end: still terminates
@@ -125,35 +139,23 @@ V3 graded(F f, double a, double b, double s, const detail::ExactPiece* lanes = n
         for (double lo = a; lo < b;) {
             double hi = lo + std::max(lo - s, min_len);
             if (hi > b || b - hi < 0.25 * (hi - lo)) hi = b;
-            sum += gauss_legendre(f, lo, hi, lanes);
+            sum += gauss_legendre(P, lo, hi);
             lo = hi;
         }
     } else {
         for (double hi = b; hi > a;) {
             double lo = hi - std::max(s - hi, min_len);
             if (lo < a || lo - a < 0.25 * (hi - lo)) lo = a;
-            sum += gauss_legendre(f, lo, hi, lanes);
+            sum += gauss_legendre(P, lo, hi);
             hi = lo;
         }
     }
     return sum;
 }
 
+/// The flight's constants (notation above)
 struct Flight {
     double V0, g, s0, c0, u0, p, P1;
-
-    // Den on the ascending branch at delta = theta0 - theta; cos(theta0 - delta) as
-    // c0 cos(delta) + s0 sin(delta), a sum of positive terms, keeps precision near 90 deg.
-    double den_up(double delta, double& cs, double& tn) const {
-        double sd = std::sin(delta), cd = std::cos(delta);
-        cs = c0 * cd + s0 * sd;
-        tn = (s0 * cd - c0 * sd) / cs;
-        return cs * cs + p * c0 * sd * cs * f_divdiff(std::max(tn, 0.0), u0);
-    }
-    // Den on the descending branch from sin(phi), cos(phi), phi = -theta
-    double den_down_sc(double sphi, double cphi) const {
-        return cphi * cphi * P1 + p * c0 * c0 * (sphi + cphi * cphi * atanh_sc(sphi, cphi));
-    }
 };
 
 /// The rest of the asymptote, (1/g) int_0^psid V^2 dpsi (psi = 90 deg + theta, from the
@@ -173,13 +175,9 @@ double asymptote_tail(const Flight& F, double W2, double psid, double th0r) {
     const double log_term = std::max(0.0, std::log(2 / (F.c0 * std::sqrt(F.p / P1a))));
     const double a = F.c0 * std::sqrt(F.p / (P1a + F.p * F.c0 * F.c0 * (log_term + 1)));
     const double ub = std::sqrt(psid);
-    auto f = [&](double u) {
-        double psi = u * u;
-        return V3{2 * u * W2 / F.den_down_sc(std::cos(psi), std::sin(psi)), 0, 0};
-    };
     const double mid = 0.5 * ub;
-    const detail::ExactPiece lanes{detail::ExactPiece::tail, F.V0, F.s0, F.c0, 0, 0, F.p, F.P1, W2};
-    return (graded(f, 0.0, mid, -0.5 * std::sqrt(a), &lanes) + graded(f, mid, ub, std::sqrt(pi / 2 + th0r), &lanes)).x / F.g;
+    const detail::ExactPiece tail{detail::ExactPiece::tail, F.V0, F.s0, F.c0, 0, 0, F.p, F.P1, W2};
+    return (graded(tail, 0.0, mid, -0.5 * std::sqrt(a)) + graded(tail, mid, ub, std::sqrt(pi / 2 + th0r))).x / F.g;
 }
 
 /// With wind, V(theta) of (2) no longer holds (drag acts on the air-relative velocity);
@@ -314,14 +312,8 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     // ascending: delta in [0, theta0]. Den has a complex zero at delta ~ -c0/(2p) (heavy
     // drag) or ~ -c0 (near vertical): pieces graded from delta = 0 away from it.
     const double s_up = -0.5 * c0 / (1 + 2 * p);
-    auto up_f = [&](double d) {
-        double cs, tn;
-        double den = F.den_up(d, cs, tn);
-        double V2 = W2 / den;
-        return V3{V2, V2 * tn, V0 * c0 / (std::sqrt(den) * cs)};
-    };
-    const detail::ExactPiece up_lanes{detail::ExactPiece::up, V0, s0, c0, F.u0, std::sqrt(1 + F.u0 * F.u0), p, F.P1, W2};
-    const V3 up = graded(up_f, 0.0, th0r, s_up, &up_lanes);
+    const detail::ExactPiece up_f{detail::ExactPiece::up, V0, s0, c0, F.u0, std::sqrt(1 + F.u0 * F.u0), p, F.P1, W2};
+    const V3 up = graded(up_f, 0.0, th0r, s_up);
     const double x_a = up.x / g, H = up.y / g, t_a = up.t / g;  // H: the rise above the launch
     check_drop(H);
     const double drop = H + h0;  // from the apex down to the landing level
@@ -335,41 +327,42 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     level.wind = 0;
     const double phi_guess = -AnalyticLaunch(level).characteristics().impact_angle / rad2deg;
     const bool by_psi = phi_guess > pi / 4;
-    // sin and cos of phi at the integration variable v (phi, or psi)
-    auto sc = [by_psi](double v) {
-        return by_psi ? std::pair(std::cos(v), std::sin(v)) : std::pair(std::sin(v), std::cos(v));
-    };
-    // the integrands x, y, t at the variable v (one evaluation of V for all three)
-    auto down_f = [&](double v) {
-        auto [sp, cp] = sc(v);
-        double den = F.den_down_sc(sp, cp);
-        double V2 = W2 / den;
-        return V3{V2, V2 * (sp / cp), V0 * c0 / (std::sqrt(den) * cp)};
-    };
     // Singular points of the descending integrands: phi = 90 deg (the log of atanh, and
     // Den's zeros at psi = +-i c0 sqrt(p/P1)), and the real zero of Den beyond the launch,
     // theta* > theta0, i.e. phi = -theta* < -theta0, close to the apex for small theta0.
     // Pieces are graded away from both: from the lower end of [lo, hi] away from s_lo,
     // from the upper end away from s_hi, meeting in the middle.
     const double s_lo = by_psi ? 0.0 : -th0r, s_hi = by_psi ? pi / 2 + th0r : pi / 2;
-    const detail::ExactPiece down_lanes{by_psi ? detail::ExactPiece::down_psi : detail::ExactPiece::down_phi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
+    // the integrands x, y, t at the variable v (phi, or psi)
+    const detail::ExactPiece down_f{by_psi ? detail::ExactPiece::down_psi : detail::ExactPiece::down_phi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
     auto piecewise = [&](double lo, double hi) {
-        // one piece when it is no longer than its distance to both singular points
-        if (hi - lo <= std::min(lo - s_lo, s_hi - hi)) return gauss_legendre(down_f, lo, hi, &down_lanes);
+        // one piece when it is no longer than its distance to both singular points (8 nodes
+        // when at most a quarter of it: Newton's late steps, the bracket's first)
+        const double d = std::min(lo - s_lo, s_hi - hi);
+        if (hi - lo <= d) return gauss_legendre(down_f, lo, hi, d);
         double mid = 0.5 * (lo + hi);
-        return graded(down_f, lo, mid, s_lo, &down_lanes) + graded(down_f, mid, hi, s_hi, &down_lanes);
+        return graded(down_f, lo, mid, s_lo) + graded(down_f, mid, hi, s_hi);
     };
     // (1/g) times the integral from the apex (phi = 0) to v
     auto descent = [&](double v) { return (by_psi ? piecewise(v, pi / 2) : piecewise(0.0, v)) * (1 / g); };
 
-    // impact: Yd(v) = H, Yd = (1/g) int V^2 tan(phi) dphi from the apex. Newton's method
-    // (Boost), kept in a bracket, from the analytic model's angle. The descent's x, y, t
-    // are carried from iterate to iterate: each step integrates only from the previous
-    // iterate to the new one, so late iterations (and the bracket search around the
-    // guess, and the final x and t) cost one piece each.
-    double v_guess = by_psi ? pi / 2 - phi_guess : phi_guess;
+    // impact: Yd(v) = H, Yd = (1/g) int V^2 tan(phi) dphi from the apex; dYd/dv is the y
+    // integrand (sign sgn), d2Yd/dv2 its derivative (exact_integrand.hpp eval_dy). Halley's
+    // method from the analytic model's angle (1-10 % off for most throws, up to 2x in psi
+    // for near-vertical impacts), Newton's step where Halley's correction factor
+    // 2 Yd'^2 / (2 Yd'^2 - y Yd'') would leave (0, 2); each iterate kept inside the bracket
+    // the signs found so far give (at first the variable's range (0, pi/2)), at most 3/4 of
+    // the way to its ends: the integrals diverge at the ends of (0, pi/2), and the carried
+    // sums would lose their precision to the huge value. The descent's x, y, t are carried
+    // from iterate to iterate: each step integrates only from the previous iterate to the
+    // new one, one piece (8 nodes once the step is short). It stops after a step below 2^-20
+    // of the iterate: Yd' > 0 inside (0, pi/2), so a short step means a small residual, and
+    // Halley's error after a step delta is about K delta^3 with K ~ 1/v^2 (the tan(phi), or
+    // cot(psi), factor), about 2^-60 v: below rounding. (Newton's method here took 1.7 more
+    // pieces a launch on average: 3.8 + 3.9 short against 3.8 + 2.2.)
     const double sgn = by_psi ? -1 : 1;  // dYd/dv has the sign of sgn
-    double v_cur = v_guess;
+    const double vmax = pi / 2 * (1 - 1e-9);
+    double v_cur = std::clamp(by_psi ? pi / 2 - phi_guess : phi_guess, vmax * 1e-9, vmax);
     V3 cur = descent(v_cur);
     auto move_to = [&](double v) {
         if (v != v_cur) {
@@ -380,36 +373,25 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
         }
         return cur;
     };
-    // bracket: steps away from the guess, growing, until Yd - drop changes sign (the
-    // guess is usually within 1 %); the variable's range is (0, pi/2)
-    const double vmax = pi / 2 * (1 - 1e-9);
-    double v_lo = 0, v_hi = vmax;
     {
-        const double y0 = cur.y - drop;
-        const bool rising = (y0 < 0) == (sgn > 0);  // toward larger v (Yd grows with v when sgn > 0)
-        double step = 0.01 * std::min(v_guess, pi / 2 - v_guess) + 1e-300;
-        double v = v_guess, y = y0, v_prev = v_guess;
-        for (int i = 0; i < 200 && (y < 0) == (y0 < 0); ++i) {
-            // never onto an end of (0, pi/2): the integrals diverge there (y as psi -> 0),
-            // and the carried sums would lose their precision to the huge value
-            double next = rising ? std::min(v + step, v + 0.75 * (vmax - v)) : std::max(v - step, 0.25 * v);
-            if (next == v) break;
-            v_prev = v;
-            v = next;
-            y = move_to(v).y - drop;
-            step *= 4;
+        double v_lo = 0, v_hi = vmax;
+        for (int it = 0; it < 100; ++it) {
+            const double y = cur.y - drop;
+            if (y == 0) break;
+            ((y > 0) == (sgn > 0) ? v_hi : v_lo) = v_cur;  // the root lies below v_cur when sgn y > 0
+            double fy, dfy;
+            detail::ScalarExact::eval_dy(down_f, v_cur, fy, dfy);
+            const double dY = sgn * fy / g, d2Y = sgn * dfy / g;
+            const double hd = 2 * dY * dY - y * d2Y;
+            double next = hd > dY * dY ? v_cur - 2 * y * dY / hd : v_cur - y / dY;
+            next = std::clamp(next, v_cur - 0.75 * (v_cur - v_lo), v_cur + 0.75 * (v_hi - v_cur));  // also when dY is 0 or NaN
+            if (!(next == next)) next = 0.5 * (v_lo + v_hi);
+            const double step = next - v_cur;
+            move_to(next);
+            if (!(std::fabs(step) > 0x1p-20 * v_cur)) break;
         }
-        (rising ? v_hi : v_lo) = v;
-        (rising ? v_lo : v_hi) = v_prev;
-        if (y == 0) v_guess = v;
     }
-    auto fn = [&](double v) {
-        auto [sp, cp] = sc(v);
-        double dY = W2 / F.den_down_sc(sp, cp) * (sp / cp) / g;
-        return std::pair<double, double>(move_to(v).y - drop, sgn * dY);
-    };
-    std::uintmax_t iters = 60;
-    const double vd = boost::math::tools::newton_raphson_iterate(fn, std::clamp(v_guess, v_lo, v_hi), v_lo, v_hi, 50, iters);
+    const double vd = v_cur;
     const double phid = by_psi ? pi / 2 - vd : vd;
 
     const V3 down = move_to(vd);

@@ -18,6 +18,8 @@
 
 #include <immintrin.h>
 
+#include <utility>
+
 namespace midair::detail::MIDAIR_SIMD_NS {
 
 #if defined(MIDAIR_HAVE_LIBMVEC)
@@ -49,7 +51,9 @@ struct SimdMath {
     static bool all(const mask& m) { return xsimd::all(m); }
     static B sel(const mask& m, const B& a, const B& b) { return xsimd::select(m, a, b); }
     static B abs(const B& x) { return xsimd::abs(x); }
+    static B max(const B& a, const B& b) { return xsimd::max(a, b); }
     static B sqrt(const B& x) { return xsimd::sqrt(x); }
+    static std::pair<B, B> sincos(const B& x) { return xsimd::sincos(x); }
     /// xsimd's log1p (0.8 ulp) where a result inherits the call's ulps (the analytic lanes)
     static B log1p(const B& x) { return xsimd::log1p(x); }
 #if defined(MIDAIR_HAVE_LIBMVEC)

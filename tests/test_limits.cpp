@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <numbers>
 
 #include "midair/midair.hpp"
 #include "reference.hpp"
@@ -156,6 +157,43 @@ TEST(Helpers, LogDividedDifferenceSeries) {
         double got = detail::ScalarAnalytic::log_dd_series(x + y, x * y, std::max(std::fabs(x), std::fabs(y)), true);
         EXPECT_NEAR(got, want, 1e-14) << x << " " << y;
     }
+}
+
+// The exact model's asinh(z)/z (exact_integrand.hpp) on both sides of its series switch at
+// |z| = 1/8, against std::asinh where the quotient is accurate (4 eps: two roundings of
+// std::asinh and the division, and the series' few).
+TEST(Helpers, ExactAsinhRatioBothBranches) {
+    EXPECT_EQ(detail::ScalarExact::asinh_ratio(0.0), 1.0);
+    for (double z : {1e-8, 0.01, 0.1, 0.1249, 0.125, 0.1251, 0.5, 3.0, 1e8}) {
+        const double want = std::asinh(z) / z;
+        EXPECT_NEAR(detail::ScalarExact::asinh_ratio(z), want, 4 * eps * want) << z;
+        EXPECT_NEAR(detail::ScalarExact::asinh_ratio(-z), want, 4 * eps * want) << -z;
+    }
+}
+
+// The descent's slope for the impact's Halley iteration (eval_dy) against the integrand:
+// fy the same value as eval's, dfy the central difference of eval's fy (step h = 1e-5 t:
+// truncation ~ h^2 |fy'''| / 6 and rounding ~ eps |fy| / h, both below 1e-8 of |dfy| here).
+TEST(Helpers, ExactDescentSlopeIsTheIntegrandsDerivative) {
+    for (auto which : {detail::ExactPiece::down_phi, detail::ExactPiece::down_psi})
+        for (double angle : {10.0, 45.0, 80.0})
+            for (double p : {0.01, 1.0, 50.0}) {
+                const double th0 = angle * std::numbers::pi / 180, s0 = std::sin(th0), c0 = std::cos(th0), V0 = 40;
+                const double P1 = 1 + p * (s0 + c0 * c0 * std::atanh(s0));
+                const detail::ExactPiece P{which, V0, s0, c0, s0 / c0, 0, p, P1, V0 * V0 * c0 * c0};
+                auto fy_at = [&](double t) {
+                    double fx, fy, ft;
+                    detail::ScalarExact::eval(P, t, fx, fy, ft);
+                    return fy;
+                };
+                for (double t : {0.05, 0.4, 1.2}) {
+                    double fy, dfy;
+                    detail::ScalarExact::eval_dy(P, t, fy, dfy);
+                    EXPECT_EQ(fy, fy_at(t));
+                    const double h = 1e-5 * t, fd = (fy_at(t + h) - fy_at(t - h)) / (2 * h);
+                    EXPECT_NEAR(dfy, fd, 1e-8 * std::fabs(fd)) << which << " " << angle << " " << p << " " << t;
+                }
+            }
 }
 
 }  // namespace
