@@ -127,24 +127,25 @@ V3 gauss_legendre(const detail::ExactPiece& P, double a, double b, double d = 0)
 }
 
 /// Integral of P's integrands over [a, b], pieces graded away from the singular point s
-/// outside the interval (s <= a: pieces grow from a; s >= b: they grow from b). Every piece
+/// outside the interval (s <= a: pieces grow from a; s >= b: they grow from b), each
+/// `growth` times its distance to s long (the last one up to 1.25 times that). Every piece
 /// takes the 16-node rule: s is the nearest singular point only near the end it grows from
 /// (the piece clipped at the other end may lie nearer to another one: 8 nodes measurably
 /// lost digits there, x_as 1e-13 -> 3.5e-11).
-V3 graded(const detail::ExactPiece& P, double a, double b, double s) {
+V3 graded(const detail::ExactPiece& P, double a, double b, double s, double growth = 1) {
     V3 sum;
     if (!(b > a)) return sum;
     const double min_len = (b - a) * 1e-12;  // s on the interval's end: still terminates
     if (s <= a) {
         for (double lo = a; lo < b;) {
-            double hi = lo + std::max(lo - s, min_len);
+            double hi = lo + std::max(growth * (lo - s), min_len);
             if (hi > b || b - hi < 0.25 * (hi - lo)) hi = b;
             sum += gauss_legendre(P, lo, hi);
             lo = hi;
         }
     } else {
         for (double hi = b; hi > a;) {
-            double lo = hi - std::max(s - hi, min_len);
+            double lo = hi - std::max(growth * (s - hi), min_len);
             if (lo < a || lo - a < 0.25 * (hi - lo)) lo = a;
             sum += gauss_legendre(P, lo, hi);
             hi = lo;
@@ -309,11 +310,22 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     const double th0r = launch.angle_deg * (pi / 180);  // theta0 in radians
     const double W2 = V0 * V0 * c0 * c0;                 // V^2 = W2 / Den
 
-    // ascending: delta in [0, theta0]. Den has a complex zero at delta ~ -c0/(2p) (heavy
-    // drag) or ~ -c0 (near vertical): pieces graded from delta = 0 away from it.
+    // ascending: delta in [0, theta0]. The integrands' singular points are all real: Den's
+    // zero at theta* > theta0 (delta* ~ -c0/(2p) under heavy drag; V^2's pole, sqrt(Den)'s
+    // branch point) and theta = +-90 deg (tan's poles, atanh(sin)'s log points), at delta =
+    // theta0 - 90 deg (~ -c0) and theta0 + 90 deg; tests/den_zeros.py counts Den's zeros in
+    // the strip |Re theta| < 90 deg, |Im theta| < 8 by the argument principle and finds
+    // theta* alone. s_up is nearer than all of them (the nearest lies at >= 1.68 |s_up| for
+    // theta0 in [0.1, 89.999] deg, p in [1e-6, 1e6]). Pieces grow from delta = 0 at 1.6
+    // times their distance to s_up (the merged last one at most 2 times): the nearest
+    // singular point, on the real axis, then lies at least a half-length beyond the piece,
+    // z >= 2, rho >= 2 + sqrt(3) = 3.73 and rho^(-32) < 5e-19; the piece's ellipse (semi-axes
+    // 1.87 and 1.73 half-lengths) stays inside the strip, where there is no other singular
+    // point. (The descent's rule, growth 1, took 6.7 pieces a launch on bench/python_bench's
+    // launches.)
     const double s_up = -0.5 * c0 / (1 + 2 * p);
     const detail::ExactPiece up_f{detail::ExactPiece::up, V0, s0, c0, F.u0, std::sqrt(1 + F.u0 * F.u0), p, F.P1, W2};
-    const V3 up = graded(up_f, 0.0, th0r, s_up);
+    const V3 up = graded(up_f, 0.0, th0r, s_up, 1.6);
     const double x_a = up.x / g, H = up.y / g, t_a = up.t / g;  // H: the rise above the launch
     check_drop(H);
     const double drop = H + h0;  // from the apex down to the landing level

@@ -38,6 +38,11 @@ gtest_discover_tests(midair_cli_engine_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME docs_examples COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs_examples.py --midair $<TARGET_FILE:midair_cli>)
 set_tests_properties(docs_examples PROPERTIES PASS_REGULAR_EXPRESSION "docs_examples: [0-9]+ commands, 0 mismatches")
 
+# the exact model's ascending pieces rest on Den having no complex zero near the real axis
+# (src/exact.cpp): counted by the argument principle over a grid of launches (python3-numpy)
+add_test(NAME exact_den_zeros COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/den_zeros.py)
+set_tests_properties(exact_den_zeros PROPERTIES PASS_REGULAR_EXPRESSION "den_zeros: [0-9]+ launches, 0 with a complex zero")
+
 # every command's JSON output against its schema in docs/schema (python3-jsonschema)
 add_test(NAME json_contracts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/json_contracts.py $<TARGET_FILE:midair_cli>)
 set_tests_properties(json_contracts PROPERTIES PASS_REGULAR_EXPRESSION "json_contracts: [0-9]+ outputs, 0 invalid")
