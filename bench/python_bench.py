@@ -10,10 +10,13 @@
   4. the overhead of one scalar call from Python.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py --bench build/midair-bench
-Timings are medians of repeats (time.perf_counter); nothing here asserts a time.
+Timings are medians of repeats (time.perf_counter); each pair compared is alternated
+--rounds times and the ratio given is the median of the rounds' ratios (their range
+beside it). Nothing here asserts a time.
 """
 import argparse
 import json
+import statistics
 import subprocess
 import time
 
@@ -87,27 +90,41 @@ def solve_ivp_launch(v0, deg, k, g=9.81):
     return r.y_events[1][0][0], r.t_events[1][0]  # range, flight time
 
 
-def cxx_batch_ns(bench):
+def cxx_batch_ns(bench, repetitions=3):
     """ns per launch of the C++ batch, one thread, 2^20 lanes, the best instruction set."""
     out = subprocess.run([bench, "--benchmark_filter=^BM_analytic_batch/isa:3/threads:1/n:1048576/real_time$",
-                          "--benchmark_format=json", "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"],
+                          "--benchmark_format=json", f"--benchmark_repetitions={repetitions}", "--benchmark_report_aggregates_only=true"],
                          capture_output=True, text=True, check=True)
     rows = json.loads(out.stdout)["benchmarks"]
     med = next(r for r in rows if r.get("aggregate_name") == "median")
     return 1e9 / med["items_per_second"]
 
 
+def rounds(a, b, n):
+    """a() and b() (each a time per launch) alternated n times: their medians and the median,
+    min and max of the per-round ratios a/b, so that a drift of the machine's speed during
+    the run (a shared host) cancels within each round."""
+    ta, tb = [], []
+    for _ in range(n):
+        ta.append(a())
+        tb.append(b())
+    ratios = sorted(x / y for x, y in zip(ta, tb))
+    return statistics.median(ta), statistics.median(tb), (statistics.median(ratios), ratios[0], ratios[-1])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bench", default="build/midair-bench", help="the Google Benchmark binary (C++ batch side)")
     ap.add_argument("--n", type=int, default=10 ** 6)
+    ap.add_argument("--rounds", type=int, default=7, help="alternations of each pair compared")
     args = ap.parse_args()
 
     v0, deg, k = launches(args.n)
     rows = []
-    cxx = cxx_batch_ns(args.bench)
-    py = median_time(lambda: midair.solve(v0, deg, k=k, threads=1), 5) / args.n * 1e9
-    rows.append(("10^6 analytic launches, midair.solve (numpy arrays, 1 thread)", py, f"{py / cxx:.2f}x the C++ batch"))
+    py, cxx, (rq, rlo, rhi) = rounds(lambda: median_time(lambda: midair.solve(v0, deg, k=k, threads=1), 3) / args.n * 1e9,
+                                     lambda: cxx_batch_ns(args.bench), args.rounds)
+    rows.append(("10^6 analytic launches, midair.solve (numpy arrays, 1 thread)", py,
+                 f"{rq:.2f}x the C++ batch (rounds: {rlo:.2f}-{rhi:.2f})"))
     rows.append(("the same in C++: solve_batch (BM_analytic_batch, 1 thread)", cxx, "1"))
     with np.errstate(all="ignore"):
         npy = median_time(lambda: numpy_formulas(v0, deg, k), 5) / args.n * 1e9
@@ -117,15 +134,16 @@ def main():
     rows.append(("numpy transcription of (4)-(8), same launches", npy,
                  f"midair {npy / py:.1f}x faster; its L differs from midair's by up to {np.nanmax(rel):.1e} (median {np.nanmedian(rel):.1e}), "
                  f"{int(np.count_nonzero(~np.isfinite(L_np)))} NaN"))
-    m = 40
-    t_ivp = median_time(lambda: [solve_ivp_launch(v0[i], deg[i], k[i]) for i in range(m)], 3) / m * 1e9
-    n_ex = 20000
-    t_ex = median_time(lambda: midair.solve(v0[:n_ex], deg[:n_ex], k=k[:n_ex], model="exact", threads=1), 3) / n_ex * 1e9
+    # the same m launches both ways; midair's call repeated to last as long as a timing needs
+    m, rep = 100, 100
+    t_ivp, t_ex, (rq, rlo, rhi) = rounds(lambda: median_time(lambda: [solve_ivp_launch(v0[i], deg[i], k[i]) for i in range(m)], 1) / m * 1e9,
+                                         lambda: median_time(lambda: [midair.solve(v0[:m], deg[:m], k=k[:m], model="exact", threads=1)
+                                                                      for _ in range(rep)], 3) / (m * rep) * 1e9, args.rounds)
     Ls = np.array([solve_ivp_launch(v0[i], deg[i], k[i])[0] for i in range(m)])
     dev = np.max(np.abs(Ls - midair.solve(v0[:m], deg[:m], k=k[:m], model="exact").range) / Ls)
     rows.append(("scipy solve_ivp DOP853 rtol 1e-10 + events, per launch", t_ivp,
-                 f"midair exact {t_ivp / t_ex:.0f}x faster; L agrees to {dev:.1e}"))
-    rows.append(("midair exact model, numpy arrays, 1 thread", t_ex, ""))
+                 f"midair exact {rq:.0f}x faster (rounds: {rlo:.0f}-{rhi:.0f}); L agrees to {dev:.1e}"))
+    rows.append(("midair exact model, the same launches as numpy arrays, 1 thread", t_ex, ""))
     t_one = median_time(lambda: [midair.solve(30.0, 45.0, k=0.001) for _ in range(20000)], 5) / 20000 * 1e9
     rows.append(("one scalar call midair.solve(30.0, 45.0, k=0.001)", t_one, f"{t_one / 1000:.1f} us per call"))
 

@@ -57,11 +57,10 @@ struct ExactIntegrand {
         return r;
     }
 
-    /// f[u, v] = (f(v) - f(u)) / (v - u) for 0 <= u <= v, without cancellation; Sv = sqrt(1 + v^2).
-    /// f(v) - f(u) = (v - u) (first + asinh part): first = (u + v)(1 + u^2 + v^2) / d1, the
-    /// asinh part asinh((v - u) sigma) / (v - u) with sigma = (u + v) / d2.
-    static B f_divdiff(const B& u, double v, double Sv) {
-        const B Su = Math::sqrt(1 + u * u);
+    /// f[u, v] = (f(v) - f(u)) / (v - u) for 0 <= u <= v, without cancellation; Su = sqrt(1 +
+    /// u^2), Sv = sqrt(1 + v^2). f(v) - f(u) = (v - u) (first + asinh part): first = (u + v)(1 +
+    /// u^2 + v^2) / d1, the asinh part asinh((v - u) sigma) / (v - u) with sigma = (u + v) / d2.
+    static B f_divdiff(const B& u, const B& Su, double v, double Sv) {
         const B d1 = v * Sv + u * Su, d2 = v * Su + u * Sv;
         const B R = 1 / (d1 * d2);  // d1 d2 <= 4 (1 + v^2)^2: no overflow for any angle below 90 deg
         const B first = (u + v) * (1 + u * u + v * v) * d2 * R;
@@ -77,7 +76,8 @@ struct ExactIntegrand {
             const B cs = P.c0 * cd + P.s0 * sd;     // a sum of positive terms up to 90 deg
             const B rcs = 1 / cs;
             const B tn = (P.s0 * cd - P.c0 * sd) * rcs;
-            const B den = cs * cs + P.p * P.c0 * sd * cs * f_divdiff(Math::max(tn, B(0.0)), P.u0, P.Su0);
+            // sqrt(1 + tan^2 theta) = 1/cos theta = rcs (no square root)
+            const B den = cs * cs + P.p * P.c0 * sd * cs * f_divdiff(Math::max(tn, B(0.0)), rcs, P.u0, P.Su0);
             const B rden = 1 / den;
             const B V2 = P.W2 * rden;
             fx = V2, fy = V2 * tn, ft = V0c0 * Math::sqrt(den) * rden * rcs;
