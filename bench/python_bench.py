@@ -134,11 +134,13 @@ def main():
     rows.append(("numpy transcription of (4)-(8), same launches", npy,
                  f"midair {npy / py:.1f}x faster; its L differs from midair's by up to {np.nanmax(rel):.1e} (median {np.nanmedian(rel):.1e}), "
                  f"{int(np.count_nonzero(~np.isfinite(L_np)))} NaN"))
-    # the same m launches both ways; midair's call repeated to last as long as a timing needs
+    # the same m launches both ways; for midair tiled rep times into one array call (a call's
+    # own overhead, ~20 us, spread as over any large array), to last as long as a timing needs
     m, rep = 100, 100
+    v0e, dege, ke = (np.tile(a[:m], rep) for a in (v0, deg, k))
     t_ivp, t_ex, (rq, rlo, rhi) = rounds(lambda: median_time(lambda: [solve_ivp_launch(v0[i], deg[i], k[i]) for i in range(m)], 1) / m * 1e9,
-                                         lambda: median_time(lambda: [midair.solve(v0[:m], deg[:m], k=k[:m], model="exact", threads=1)
-                                                                      for _ in range(rep)], 3) / (m * rep) * 1e9, args.rounds)
+                                         lambda: median_time(lambda: midair.solve(v0e, dege, k=ke, model="exact", threads=1), 3) / (m * rep) * 1e9,
+                                         args.rounds)
     Ls = np.array([solve_ivp_launch(v0[i], deg[i], k[i])[0] for i in range(m)])
     dev = np.max(np.abs(Ls - midair.solve(v0[:m], deg[:m], k=k[:m], model="exact").range) / Ls)
     rows.append(("scipy solve_ivp DOP853 rtol 1e-10 + events, per launch", t_ivp,

@@ -176,9 +176,12 @@ double asymptote_tail(const Flight& F, double W2, double psid, double th0r) {
     const double log_term = std::max(0.0, std::log(2 / (F.c0 * std::sqrt(F.p / P1a))));
     const double a = F.c0 * std::sqrt(F.p / (P1a + F.p * F.c0 * F.c0 * (log_term + 1)));
     const double ub = std::sqrt(psid);
-    const double mid = 0.5 * ub;
     const detail::ExactPiece tail{detail::ExactPiece::tail, F.V0, F.s0, F.c0, 0, 0, F.p, F.P1, W2};
-    return (graded(tail, 0.0, mid, -0.5 * std::sqrt(a)) + graded(tail, mid, ub, std::sqrt(pi / 2 + th0r))).x / F.g;
+    const double s_lo = -0.5 * std::sqrt(a), s_hi = std::sqrt(pi / 2 + th0r);
+    // one piece when it is no longer than its distance to both (steep impacts: ub is small)
+    if (ub <= std::min(-s_lo, s_hi - ub)) return gauss_legendre(tail, 0.0, ub).x / F.g;
+    const double mid = 0.5 * ub;
+    return (graded(tail, 0.0, mid, s_lo) + graded(tail, mid, ub, s_hi)).x / F.g;
 }
 
 /// With wind, V(theta) of (2) no longer holds (drag acts on the air-relative velocity);
@@ -343,17 +346,25 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     // Den's zeros at psi = +-i c0 sqrt(p/P1)), and the real zero of Den beyond the launch,
     // theta* > theta0, i.e. phi = -theta* < -theta0, close to the apex for small theta0.
     // Pieces are graded away from both: from the lower end of [lo, hi] away from s_lo,
-    // from the upper end away from s_hi, meeting in the middle.
+    // from the upper end away from s_hi, meeting in the middle (so that each piece is no
+    // longer than its distance to the other side's point). On the apex's side every
+    // singular point is real: Den's only zero in the strip |Re theta| < 90 deg is theta*
+    // (tests/den_zeros.py), and a piece's ellipse (rho = 3.73: 0.87 half-lengths beyond its
+    // ends, 1.73 across) stays inside the strip. So, as on the ascent, a piece may be twice
+    // its distance to the apex's side's point long (z >= 2 on the real axis) and graded
+    // pieces grow at 1.6 there. On the vertical's side Den's zeros are complex: a piece no
+    // longer than its distance (rho >= 4.24 in any direction), growth 1. The 8-node rule
+    // asks for a quarter of the plain distance to both.
     const double s_lo = by_psi ? 0.0 : -th0r, s_hi = by_psi ? pi / 2 + th0r : pi / 2;
+    const double reach_lo = by_psi ? 1 : 2, reach_hi = by_psi ? 2 : 1;  // 2 on the apex's side
     // the integrands x, y, t at the variable v (phi, or psi)
     const detail::ExactPiece down_f{by_psi ? detail::ExactPiece::down_psi : detail::ExactPiece::down_phi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
     auto piecewise = [&](double lo, double hi) {
-        // one piece when it is no longer than its distance to both singular points (8 nodes
-        // when at most a quarter of it: Newton's late steps, the bracket's first)
-        const double d = std::min(lo - s_lo, s_hi - hi);
-        if (hi - lo <= d) return gauss_legendre(down_f, lo, hi, d);
+        // one piece when it is within reach of both singular points (8 nodes when at most a
+        // quarter of the plain distance: Halley's late steps)
+        if (hi - lo <= std::min(reach_lo * (lo - s_lo), reach_hi * (s_hi - hi))) return gauss_legendre(down_f, lo, hi, std::min(lo - s_lo, s_hi - hi));
         double mid = 0.5 * (lo + hi);
-        return graded(down_f, lo, mid, s_lo) + graded(down_f, mid, hi, s_hi);
+        return graded(down_f, lo, mid, s_lo, by_psi ? 1 : 1.6) + graded(down_f, mid, hi, s_hi, by_psi ? 1.6 : 1);
     };
     // (1/g) times the integral from the apex (phi = 0) to v
     auto descent = [&](double v) { return (by_psi ? piecewise(v, pi / 2) : piecewise(0.0, v)) * (1 / g); };
