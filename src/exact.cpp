@@ -341,7 +341,17 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     level.height = 0;
     level.wind = 0;
     const double phi_guess = -AnalyticLaunch(level).characteristics().impact_angle / rad2deg;
-    const bool by_psi = phi_guess > pi / 4;
+    const bool by_psi0 = phi_guess > pi / 4;
+    constexpr double psi_floor = 1e-8;  // see impact() below: the vertical fall's switch
+    // the result of impact(): the variable used, whether the impact lies below psi_floor
+    // (then vd = psi_floor and dy the height still to fall), whether it turned out steeper
+    // than 45 deg in phi (then vd is a phi beyond which it lies), the descent's x, y, t
+    struct Impact {
+        bool by_psi, vertical, steeper;
+        double vd;
+        V3 down;
+        double dy;
+    };
     // Singular points of the descending integrands: phi = 90 deg (the log of atanh, and
     // Den's zeros at psi = +-i c0 sqrt(p/P1)), and the real zero of Den beyond the launch,
     // theta* > theta0, i.e. phi = -theta* < -theta0, close to the apex for small theta0.
@@ -355,73 +365,119 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
     // pieces grow at 1.6 there. On the vertical's side Den's zeros are complex: a piece no
     // longer than its distance (rho >= 4.24 in any direction), growth 1. The 8-node rule
     // asks for a quarter of the plain distance to both.
-    const double s_lo = by_psi ? 0.0 : -th0r, s_hi = by_psi ? pi / 2 + th0r : pi / 2;
-    const double reach_lo = by_psi ? 1 : 2, reach_hi = by_psi ? 2 : 1;  // 2 on the apex's side
-    // the integrands x, y, t at the variable v (phi, or psi)
-    const detail::ExactPiece down_f{by_psi ? detail::ExactPiece::down_psi : detail::ExactPiece::down_phi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
-    auto piecewise = [&](double lo, double hi) {
+    const detail::ExactPiece phi_f{detail::ExactPiece::down_phi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
+    const detail::ExactPiece psi_f{detail::ExactPiece::down_psi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
+    // the integral over [lo, hi] of phi (in_psi false) or psi
+    auto pieces = [&](bool in_psi, double lo, double hi) {
+        if (!(hi > lo)) return V3{};
+        const double s_lo = in_psi ? 0.0 : -th0r, s_hi = in_psi ? pi / 2 + th0r : pi / 2;
+        const double reach_lo = in_psi ? 1 : 2, reach_hi = in_psi ? 2 : 1;  // 2 on the apex's side
+        const detail::ExactPiece& f = in_psi ? psi_f : phi_f;
         // one piece when it is within reach of both singular points (8 nodes when at most a
         // quarter of the plain distance: Halley's late steps)
-        if (hi - lo <= std::min(reach_lo * (lo - s_lo), reach_hi * (s_hi - hi))) return gauss_legendre(down_f, lo, hi, std::min(lo - s_lo, s_hi - hi));
+        if (hi - lo <= std::min(reach_lo * (lo - s_lo), reach_hi * (s_hi - hi))) return gauss_legendre(f, lo, hi, std::min(lo - s_lo, s_hi - hi));
         double mid = 0.5 * (lo + hi);
-        return graded(down_f, lo, mid, s_lo, by_psi ? 1 : 1.6) + graded(down_f, mid, hi, s_hi, by_psi ? 1.6 : 1);
+        return graded(f, lo, mid, s_lo, in_psi ? 1 : 1.6) + graded(f, mid, hi, s_hi, in_psi ? 1.6 : 1);
     };
-    // (1/g) times the integral from the apex (phi = 0) to v
-    auto descent = [&](double v) { return (by_psi ? piecewise(v, pi / 2) : piecewise(0.0, v)) * (1 / g); };
+    auto impact = [&](bool by_psi, double v_start) {
+        const detail::ExactPiece down_f = by_psi ? psi_f : phi_f;  // the integrands at the variable v
+        auto piecewise = [&](double lo, double hi) {
+            if (!by_psi) return pieces(false, lo, hi);
+            // by psi: the part above psi = 45 deg (near the apex) in phi, where sin(phi) keeps
+            // its relative precision (as cos(psi) it would not, and Den's slope in it is
+            // 2 p c0^2: psi alone lost 8 eps of L on steep impacts under heavy drag)
+            const double cut = std::clamp(pi / 4, lo, hi);
+            return pieces(true, lo, cut) + pieces(false, pi / 2 - hi, pi / 2 - cut);
+        };
+        // (1/g) times the integral from the apex (phi = 0) to v
+        auto descent = [&](double v) { return (by_psi ? piecewise(v, pi / 2) : piecewise(0.0, v)) * (1 / g); };
 
-    // impact: Yd(v) = H, Yd = (1/g) int V^2 tan(phi) dphi from the apex; dYd/dv is the y
-    // integrand (sign sgn), d2Yd/dv2 its derivative (exact_integrand.hpp eval_dy). Halley's
-    // method from the analytic model's angle (1-10 % off for most throws, up to 2x in psi
-    // for near-vertical impacts), Newton's step where Halley's correction factor
-    // 2 Yd'^2 / (2 Yd'^2 - y Yd'') would leave (0, 2); each iterate kept inside the bracket
-    // the signs found so far give (at first the variable's range (0, pi/2)), at most 3/4 of
-    // the way to its ends: the integrals diverge at the ends of (0, pi/2), and the carried
-    // sums would lose their precision to the huge value. The descent's x, y, t are carried
-    // from iterate to iterate: each step integrates only from the previous iterate to the
-    // new one, one piece (8 nodes once the step is short). It stops after a step below 2^-20
-    // of the iterate: Yd' > 0 inside (0, pi/2), so a short step means a small residual, and
-    // Halley's error after a step delta is about K delta^3 with K ~ 1/v^2 (the tan(phi), or
-    // cot(psi), factor), about 2^-60 v: below rounding. (Newton's method here took 1.7 more
-    // pieces a launch on average: 3.8 + 3.9 short against 3.8 + 2.2.)
-    const double sgn = by_psi ? -1 : 1;  // dYd/dv has the sign of sgn
-    const double vmax = pi / 2 * (1 - 1e-9);
-    double v_cur = std::clamp(by_psi ? pi / 2 - phi_guess : phi_guess, vmax * 1e-9, vmax);
-    V3 cur = descent(v_cur);
-    auto move_to = [&](double v) {
-        if (v != v_cur) {
-            double lo = std::min(v, v_cur), hi = std::max(v, v_cur);
-            V3 piece = piecewise(lo, hi) * (1 / g);
-            cur += piece * (v > v_cur ? sgn : -sgn);
-            v_cur = v;
+        // impact: Yd(v) = H, Yd = (1/g) int V^2 tan(phi) dphi from the apex; dYd/dv is the y
+        // integrand (sign sgn), d2Yd/dv2 its derivative (exact_integrand.hpp eval_dy). Halley's
+        // method from the analytic model's angle (1-10 % off for most throws, up to 2x in psi
+        // for near-vertical impacts), Newton's step where Halley's correction factor
+        // 2 Yd'^2 / (2 Yd'^2 - y Yd'') would leave (0, 2); each iterate kept inside the bracket
+        // the signs found so far give (at first the variable's range (0, pi/2)), at most 3/4 of
+        // the way to its ends: the integrals diverge at the ends of (0, pi/2), and the carried
+        // sums would lose their precision to the huge value. The descent's x, y, t are carried
+        // from iterate to iterate: each step integrates only from the previous iterate to the
+        // new one, one piece (8 nodes once the step is short). It stops after a step below 2^-20
+        // of the iterate: Yd' > 0 inside (0, pi/2), so a short step means a small residual, and
+        // Halley's error after a step delta is about K delta^3 with K ~ 1/v^2 (the tan(phi), or
+        // cot(psi), factor), about 2^-60 v: below rounding. (Newton's method here took 1.7 more
+        // pieces a launch on average: 3.8 + 3.9 short against 3.8 + 2.2.)
+        const double sgn = by_psi ? -1 : 1;  // dYd/dv has the sign of sgn
+        const double vmax = pi / 2 * (1 - 1e-9);
+        // Impacts within psi_floor of the vertical: a slow fall at terminal speed from a height
+        // approaches the vertical like exp(-g k y), so that the root psi_d may be far below any
+        // double (e^-120000 for a 35 m fall at 5 cm/s). Below psi_floor the fall is vertical to
+        // O(psi^2) < 1e-16 relative (V = |vy| (1 + psi^2/2)): the descent is integrated down to
+        // psi_floor and finished by the vertical fall's closed forms (after the iteration).
+        const double v_min = by_psi ? psi_floor : 0.0;
+        double v_cur = std::clamp(v_start, v_min, vmax);
+        V3 cur = descent(v_cur);
+        auto move_to = [&](double v) {
+            if (v != v_cur) {
+                double lo = std::min(v, v_cur), hi = std::max(v, v_cur);
+                V3 piece = piecewise(lo, hi) * (1 / g);
+                cur += piece * (v > v_cur ? sgn : -sgn);
+                v_cur = v;
+            }
+            return cur;
+        };
+        {
+            double v_lo = 0, v_hi = vmax;
+            for (int it = 0; it < 100; ++it) {
+                const double y = cur.y - drop;
+                if (y == 0) break;
+                ((y > 0) == (sgn > 0) ? v_hi : v_lo) = v_cur;  // the root lies below v_cur when sgn y > 0
+                if (!by_psi && v_lo >= pi / 4) return Impact{false, false, true, v_lo, cur, 0};  // steeper than 45 deg: by psi
+                if (by_psi && v_cur == psi_floor && y < 0) return Impact{true, true, false, v_cur, cur, -y};
+                double fy, dfy;
+                detail::ScalarExact::eval_dy(down_f, v_cur, fy, dfy);
+                const double dY = sgn * fy / g, d2Y = sgn * dfy / g;
+                const double hd = 2 * dY * dY - y * d2Y;
+                double next = hd > dY * dY ? v_cur - 2 * y * dY / hd : v_cur - y / dY;
+                next = std::clamp(next, v_cur - 0.75 * (v_cur - v_lo), v_cur + 0.75 * (v_hi - v_cur));  // also when dY is 0 or NaN
+                if (!(next == next)) next = 0.5 * (v_lo + v_hi);
+                next = std::max(next, v_min);
+                const double step = next - v_cur;
+                move_to(next);
+                if (!(std::fabs(step) > 0x1p-20 * v_cur) && !(by_psi && next == psi_floor)) break;
+            }
         }
-        return cur;
+        return Impact{by_psi, false, false, v_cur, move_to(v_cur), 0};
     };
-    {
-        double v_lo = 0, v_hi = vmax;
-        for (int it = 0; it < 100; ++it) {
-            const double y = cur.y - drop;
-            if (y == 0) break;
-            ((y > 0) == (sgn > 0) ? v_hi : v_lo) = v_cur;  // the root lies below v_cur when sgn y > 0
-            double fy, dfy;
-            detail::ScalarExact::eval_dy(down_f, v_cur, fy, dfy);
-            const double dY = sgn * fy / g, d2Y = sgn * dfy / g;
-            const double hd = 2 * dY * dY - y * d2Y;
-            double next = hd > dY * dY ? v_cur - 2 * y * dY / hd : v_cur - y / dY;
-            next = std::clamp(next, v_cur - 0.75 * (v_cur - v_lo), v_cur + 0.75 * (v_hi - v_cur));  // also when dY is 0 or NaN
-            if (!(next == next)) next = 0.5 * (v_lo + v_hi);
-            const double step = next - v_cur;
-            move_to(next);
-            if (!(std::fabs(step) > 0x1p-20 * v_cur)) break;
-        }
-    }
-    const double vd = v_cur;
-    const double phid = by_psi ? pi / 2 - vd : vd;
-
-    const V3 down = move_to(vd);
-    const double L = x_a + down.x, T = t_a + down.t;
-    // asymptote x(-90 deg) = L + (1/g) int_0^psid V^2 dpsi
+    // the analytic guess knows no launch height, which makes impacts steeper: one found
+    // steeper than 45 deg in phi is solved again in psi, from the bound found
+    Impact im = impact(by_psi0, by_psi0 ? pi / 2 - phi_guess : phi_guess);
+    if (im.steeper) im = impact(true, pi / 2 - im.vd);
+    const bool by_psi = im.by_psi;
+    const double vd = im.vd;
+    const V3 down = im.down;
+    double L = x_a + down.x, T = t_a + down.t;
+    // asymptote x(-90 deg) = x(psi) + (1/g) int_0^psi V^2 dpsi
     const double psid = by_psi ? vd : pi / 2 - vd;
     const double xas = L + asymptote_tail(F, W2, psid, th0r);
+    double phid = by_psi ? pi / 2 - vd : vd;
+    if (im.vertical) {
+        // The rest, dy = drop - Yd(psi_floor), straight down from the speed V1 there:
+        // with q = 1 - k V^2 (of either sign) the vertical fall has q(y) = q1 exp(-2 g k y),
+        // t = (1/(g sqrt k)) atanh(sqrt(k) V), and d ln(tan psi)/dt = -g/V, so that
+        //   dt    = ln((1 + xe)/(1 + x1)) / (g sqrt k) + sqrt(k) dy    (x = sqrt(k) V),
+        //   psi_d = psi_floor (x1/xe) exp(-g k dy),
+        //   L     = x_as - (1/g) int_0^psi_d V^2 dpsi  (0 when psi_d underflows).
+        const detail::ExactPiece down_psi{detail::ExactPiece::down_psi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
+        double fx, fy, ft;
+        detail::ScalarExact::eval(down_psi, psi_floor, fx, fy, ft);  // fx = V1^2
+        const double dy = im.dy, sk = std::sqrt(k);
+        const double x1 = sk * std::sqrt(fx), q1 = (1 - x1) * (1 + x1);
+        const double xe = std::sqrt(1 - q1 * std::exp(-2 * g * k * dy));
+        T += std::log((1 + xe) / (1 + x1)) / (g * sk) + sk * dy;
+        const double psi_d = psi_floor * (x1 / xe) * std::exp(-g * k * dy);
+        L = xas - asymptote_tail(F, W2, psi_d, th0r);
+        phid = pi / 2 - psi_d;
+    }
 
     r.range = L;
     r.apex_x = x_a;

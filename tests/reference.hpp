@@ -29,18 +29,24 @@ inline std::vector<RefCase> read_reference(const std::string& file) {
     std::ifstream in(std::string(MIDAIR_TEST_DATA) + "/" + file);
     std::vector<RefCase> out;
     std::string line;
+    int first = 5;  // the column of the first value: 6 in a table with a height column
     while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#' || line.rfind("category", 0) == 0) continue;
+        if (line.empty() || line[0] == '#') continue;
+        if (line.rfind("category", 0) == 0) {
+            if (line.rfind("category,v0,angle,k,g,height,", 0) == 0) first = 6;
+            continue;
+        }
         std::stringstream ss(line);
         std::vector<std::string> c;
         std::string cell;
         while (std::getline(ss, cell, ',')) c.push_back(cell);
-        c.resize(12);
+        c.resize(first + 7);
         RefCase r;
         r.category = c[0];
         r.launch = Launch{std::stod(c[1]), std::stod(c[2]), std::stod(c[3]), std::stod(c[4])};
+        if (first == 6) r.launch.height = std::stod(c[5]);
         for (int i = 0; i < 7; ++i)
-            if (!c[5 + i].empty()) r.value[i] = std::stod(c[5 + i]);
+            if (!c[first + i].empty()) r.value[i] = std::stod(c[first + i]);
         out.push_back(r);
     }
     return out;
@@ -61,7 +67,7 @@ std::array<double, 7> compare_with_reference(const std::string& file, Solver sol
         auto got = values(solver(c.launch));
         for (int i = 0; i < 7; ++i) {
             SCOPED_TRACE(c.category + " " + names[i] + " v0=" + std::to_string(c.launch.v0) + " angle=" +
-                         std::to_string(c.launch.angle_deg) + " k=" + std::to_string(c.launch.k));
+                         std::to_string(c.launch.angle_deg) + " k=" + std::to_string(c.launch.k) + " height=" + std::to_string(c.launch.height));
             EXPECT_EQ(got[i].has_value(), c.value[i].has_value());
             if (!got[i] || !c.value[i]) continue;
             double ref = *c.value[i], v = *got[i];

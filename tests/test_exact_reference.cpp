@@ -23,20 +23,35 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr double tol_main = 1e-11;
 constexpr double tol_asymptote = 1e-9;
 
-// On every instruction set this CPU runs: the quadrature's integrands are evaluated on
-// SIMD lanes (or by the scalar code for SimdIsa::scalar), and each must meet the contract.
-TEST(ExactReference, EveryCaseEveryOutput) {
-    ASSERT_GT(test::read_reference("exact_reference.csv").size(), 100u);
+// The table `file` on every instruction set this CPU runs: the quadrature's integrands are
+// evaluated on SIMD lanes (or by the scalar code for SimdIsa::scalar), and each must meet
+// the contract; prints the worst error of each output under `label`.
+void check_every_isa(const char* file, const char* label) {
     const SimdIsa best = set_batch_isa(SimdIsa::avx512);
     for (SimdIsa isa : {SimdIsa::scalar, SimdIsa::sse2, SimdIsa::avx2, SimdIsa::avx512}) {
         if (static_cast<int>(isa) > static_cast<int>(best)) continue;
         set_batch_isa(isa);
         SCOPED_TRACE(to_string(isa));
-        auto worst = test::compare_with_reference("exact_reference.csv", solve_exact, [](int i) { return i == 6 ? tol_asymptote : tol_main; });
+        auto worst = test::compare_with_reference(file, solve_exact, [](int i) { return i == 6 ? tol_asymptote : tol_main; });
         for (int i = 0; i < 7; ++i)
-            std::printf("exact (%s) vs 30-digit solution: worst %-12s %.3g (%.1f eps)\n", to_string(isa), test::names[i], worst[i], worst[i] / eps);
+            std::printf("%s (%s) vs 30-digit solution: worst %-12s %.3g (%.1f eps)\n", label, to_string(isa), test::names[i], worst[i], worst[i] / eps);
     }
     set_batch_isa(best);
+}
+
+TEST(ExactReference, EveryCaseEveryOutput) {
+    ASSERT_GT(test::read_reference("exact_reference.csv").size(), 100u);
+    check_every_isa("exact_reference.csv", "exact");
+}
+
+// From a launch height (tests/data/exact_height_reference.csv, scripts/gen_reference.py
+// height): the paper's balls from 1, 10 and 100 m; steep impacts under heavy drag that the
+// analytic guess puts below 45 deg; slow balls falling at terminal speed at the end, the
+// impact 1e-5, 1e-7 and 1e-9 rad from the vertical (the last below the vertical fall's
+// switch at 1e-8 rad). Same contract as above.
+TEST(ExactReference, FromAHeight) {
+    ASSERT_GE(test::read_reference("exact_height_reference.csv").size(), 28u);
+    check_every_isa("exact_height_reference.csv", "exact from a height");
 }
 
 }  // namespace

@@ -26,6 +26,25 @@ TEST(Height, ExactAgreesWithRk4) {
     }
 }
 
+// A slow ball from a height ends its flight falling at terminal speed: the impact angle
+// approaches -90 deg like exp(-g k y), e^-134 to e^-120000 here, below any double, where
+// the exact model finishes the descent by the vertical fall's closed forms (exact.cpp,
+// psi_floor). Against rk4 (step chosen so that g k V step <= 0.005: truncation ~1e-12);
+// before that closed form the exact model returned T = 2.4 s for a 21 s flight.
+TEST(Height, TerminalFallFromAHeight) {
+    struct Case {
+        double v0, angle, k, h0, step;
+    };
+    for (const Case& c : {Case{1.0249, 1.6812, 0.43966, 31.3617, 1e-4}, Case{3.7776, 5.8839, 1.0, 35.3643, 1e-4},
+                          Case{106.726, 0.015241, 0.21766, 34.0247, 2e-5}, Case{8.0, 60.0, 0.5, 20.0, 1e-4}}) {
+        Launch l{c.v0, c.angle, c.k, 9.81, c.h0};
+        auto e = test::values(solve_exact(l)), r = test::values(solve_rk4(l, c.step));
+        for (int i = 0; i < 6; ++i) EXPECT_NEAR(*e[i] / *r[i], 1.0, 1e-9) << test::names[i] << " v0=" << c.v0 << " h0=" << c.h0;
+        // the fall's time at terminal speed alone bounds the flight time from below
+        EXPECT_GT(*e[3], c.h0 * std::sqrt(c.k));
+    }
+}
+
 TEST(Height, ClosedFormsWithHeight) {
     // no drag: the parabola from a height, against rk4 (exact for a quadratic y(t))
     Launch l{20, 35, 0, 9.81, 3};
