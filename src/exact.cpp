@@ -392,8 +392,8 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
         // (1/g) times the integral from the apex (phi = 0) to v
         auto descent = [&](double v) { return (by_psi ? piecewise(v, pi / 2) : piecewise(0.0, v)) * (1 / g); };
 
-        // impact: Yd(v) = H, Yd = (1/g) int V^2 tan(phi) dphi from the apex; dYd/dv is the y
-        // integrand (sign sgn), d2Yd/dv2 its derivative (exact_integrand.hpp eval_dy). Halley's
+        // impact: Yd(v) = drop (H + h0), Yd = (1/g) int V^2 tan(phi) dphi from the apex;
+        // dYd/dv is the y integrand (sign sgn), d2Yd/dv2 its derivative (eval_dy). Halley's
         // method from the analytic model's angle (1-10 % off for most throws, up to 2x in psi
         // for near-vertical impacts), Newton's step where Halley's correction factor
         // 2 Yd'^2 / (2 Yd'^2 - y Yd'') would leave (0, 2); each iterate kept inside the bracket
@@ -467,9 +467,8 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
         //   dt    = ln((1 + xe)/(1 + x1)) / (g sqrt k) + sqrt(k) dy    (x = sqrt(k) V),
         //   psi_d = psi_floor (x1/xe) exp(-g k dy),
         //   L     = x_as - (1/g) int_0^psi_d V^2 dpsi  (0 when psi_d underflows).
-        const detail::ExactPiece down_psi{detail::ExactPiece::down_psi, V0, s0, c0, F.u0, 0, p, F.P1, W2};
         double fx, fy, ft;
-        detail::ScalarExact::eval(down_psi, psi_floor, fx, fy, ft);  // fx = V1^2
+        detail::ScalarExact::eval(psi_f, psi_floor, fx, fy, ft);  // fx = V1^2
         const double dy = im.dy, sk = std::sqrt(k);
         const double x1 = sk * std::sqrt(fx), q1 = (1 - x1) * (1 + x1);
         const double xe = std::sqrt(1 - q1 * std::exp(-2 * g * k * dy));
