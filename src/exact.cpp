@@ -474,7 +474,10 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
         const double xe = std::sqrt(1 - q1 * std::exp(-2 * g * k * dy));
         T += std::log((1 + xe) / (1 + x1)) / (g * sk) + sk * dy;
         const double psi_d = psi_floor * (x1 / xe) * std::exp(-g * k * dy);
-        L = xas - asymptote_tail(F, W2, psi_d, th0r);
+        // the tail below psi_d is at most psi_d/psi_floor of the one below psi_floor, itself
+        // part of x_as: below eps of x_as when psi_d < eps psi_floor (and psi's integrand
+        // would underflow at such angles)
+        L = psi_d > 0x1p-52 * psi_floor ? xas - asymptote_tail(F, W2, psi_d, th0r) : xas;
         phid = pi / 2 - psi_d;
     }
 

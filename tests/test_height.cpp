@@ -3,7 +3,9 @@
 // and the refusals (analytic model; landing level above the apex).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "midair/midair.hpp"
 #include "reference.hpp"
@@ -42,6 +44,27 @@ TEST(Height, TerminalFallFromAHeight) {
         for (int i = 0; i < 6; ++i) EXPECT_NEAR(*e[i] / *r[i], 1.0, 1e-9) << test::names[i] << " v0=" << c.v0 << " h0=" << c.h0;
         // the fall's time at terminal speed alone bounds the flight time from below
         EXPECT_GT(*e[3], c.h0 * std::sqrt(c.k));
+    }
+}
+
+// Random launches from a height, weighted toward slow balls (k log-uniform in 2e-3..2,
+// V0 1..10 m/s, heights 1..20 m: many end falling at terminal speed), against rk4 with its
+// step at 0.001/(g k V), at most 0.1 ms (rk4's L of a near-vertical throw, half a mm here,
+// is 1.75e-7 off at 1 ms and 3e-14 at 0.01 ms). 7 of 400 such launches were wrong by up to
+// 99.8 % in T before the vertical fall's closed form (2026-12-16), and one gave L = NaN
+// after it until the tail below a vanishing psi_d was dropped.
+TEST(Height, RandomSlowBallsAgreeWithRk4) {
+    std::mt19937_64 rng(20261216);
+    std::uniform_real_distribution<double> U(0, 1);
+    for (int i = 0; i < 60; ++i) {
+        const double angle = i % 3 == 0 ? 90 - std::pow(10, -3 + 3 * U(rng)) : (i % 3 == 1 ? std::pow(10, -2 + 2 * U(rng)) : 0.5 + 89 * U(rng));
+        // k up to 2, V0 up to 10 m/s, 20 m: rk4's steps stay below ~2e6 a launch
+        const double v0 = 1 + 9 * U(rng), k = 2 * std::pow(10, -3 * U(rng)), h0 = 1 + 19 * U(rng);
+        Launch l{v0, angle, k, 9.81, h0};
+        const double step = std::min(1e-4, 0.001 / (l.g * k * std::max(v0, 1 / std::sqrt(k))));
+        auto e = test::values(solve_exact(l)), r = test::values(solve_rk4(l, step));
+        for (int j = 0; j < 6; ++j)
+            EXPECT_NEAR(*e[j] / *r[j], 1.0, 1e-7) << test::names[j] << " v0=" << v0 << " angle=" << angle << " k=" << k << " h0=" << h0;
     }
 }
 
