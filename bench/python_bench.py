@@ -118,6 +118,8 @@ def main():
     ap.add_argument("--n", type=int, default=10 ** 6)
     ap.add_argument("--rounds", type=int, default=7, help="alternations of each pair compared")
     args = ap.parse_args()
+    if args.rounds < 1:
+        ap.error(f"--rounds = {args.rounds}: must be an integer >= 1")
 
     v0, deg, k = launches(args.n)
     rows = []

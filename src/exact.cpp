@@ -38,13 +38,13 @@ constexpr double rad2deg = 180 / pi;
 using detail::atanh_sc;
 
 // Quadrature: fixed Gauss-Legendre rules (Boost's nodes) on pieces graded geometrically
-// away from the nearest singular point s of the integrand (a complex zero of Den just off
-// the real axis, or the logarithmic point at -90 deg): each piece is no longer than its
-// distance d to s. An n-point rule converges like rho^(-2n), rho the Bernstein ellipse
+// away from the nearest singular point s of the integrand (a zero of Den: real beyond
+// theta0, complex near the vertical; or the logarithmic point at -90 deg): each piece is no
+// longer than its distance d to s (twice it where s is known to be real: see the ascent). An n-point rule converges like rho^(-2n), rho the Bernstein ellipse
 // parameter of s. Scaled to [-1, 1], a point at distance >= length = 2 half-lengths from
 // the piece lies outside the ellipse of rho = 2 + sqrt(5) = 4.24 (the worst direction is
 // broadside, 2i), so 16 nodes give rho^(-32) < 1e-20, far below rounding. A piece of at most
-// d/4 (Newton's steps, the bracket's) has s at >= 8 half-lengths, rho >= 8 + sqrt(65) = 16.1,
+// d/4 (Halley's late steps) has s at >= 8 half-lengths, rho >= 8 + sqrt(65) = 16.1,
 // and 8 nodes give rho^(-16) < 1e-19: the same guarantee for half the evaluations, wherever
 // the distance to every singular point is known (the descent's pieces between iterates). The
 // integrands of one interval are evaluated in one pass (exact_integrand.hpp), sharing
@@ -380,7 +380,7 @@ ExactLaunch::ExactLaunch(const Launch& launch) : launch_(launch) {
         return graded(f, lo, mid, s_lo, in_psi ? 1 : 1.6) + graded(f, mid, hi, s_hi, in_psi ? 1.6 : 1);
     };
     auto impact = [&](bool by_psi, double v_start) {
-        const detail::ExactPiece down_f = by_psi ? psi_f : phi_f;  // the integrands at the variable v
+        const detail::ExactPiece& down_f = by_psi ? psi_f : phi_f;  // the integrands at the variable v
         auto piecewise = [&](double lo, double hi) {
             if (!by_psi) return pieces(false, lo, hi);
             // by psi: the part above psi = 45 deg (near the apex) in phi, where sin(phi) keeps
