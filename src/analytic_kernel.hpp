@@ -67,16 +67,20 @@ struct AnalyticKernel {
     static B log1p_ratio(const B& x, const B& l) {
         const M small = Math::abs(x) < B(1e-4);
         B r(0.0);
-        if (any(small)) r = 1 - x / 2 + x * x / 3 - x * x * x / 4;  // next term x^4/5 < 2e-17
+        if (any(small)) r = 1 - x / 2 + x * x * kernel_tables.inv[3] - x * x * x / 4;  // next term x^4/5 < 2e-17
         if (!all(small)) r = sel(small, r, l / x);
         return r;
     }
-    static B log1p_ratio(const B& x) { return log1p_ratio(x, Math::log1p(x)); }
+    static B log1p_ratio(const B& x) { return log1p_ratio(x, Math::log1p_fast(x)); }
 
     /// F(m) = atan(sqrt m)/sqrt m for m > 0, atanh(sqrt -m)/sqrt -m for -1 < m < 0, 1 at 0.
     /// So arctan(b z)/b = z F(b^2 z^2) for b real or imaginary. For |m| < 1/16 the series
     /// sum (-m)^n/(2n+1) to n = 14 in Horner form (the tail is below 16^-15/31 < 1e-19).
-    static B atan_ratio(const B& m) {
+    /// The closed forms' numerators share one square root and one division by it: a lane
+    /// takes atan(s), atanh(s) or (with Near, for m < -1/2, 1 + m given as onepm) atanh(s) =
+    /// log1p(2 s (1 + s) / (1 + m)) / 2, which loses nothing to 1 + m.
+    template <bool Near>
+    static B atan_ratio_m(const B& m, const B& onepm) {
         const M small = Math::abs(m) < B(0.0625);
         B r(0.0);
         if (any(small)) {
@@ -86,26 +90,25 @@ struct AnalyticKernel {
             r = h;
         }
         if (!all(small)) {
-            const M pos = m > B(0.0) && !small, neg = m < B(0.0) && !small;
+            M near(false);
+            if constexpr (Near) near = m < B(-0.5);
+            const M pos = m > B(0.0) && !small, neg = m < B(0.0) && !small && !near;
             const B s = Math::sqrt(Math::abs(m));
-            if (any(pos)) r = sel(pos, Math::atan(s) / s, r);
-            if (any(neg)) r = sel(neg, Math::atanh(s) / s, r);
+            B num(0.0);
+            if (any(pos)) num = Math::atan(s);
+            // the other lanes' s (>= 1 for some) kept out of atanh: libmvec sends a lane
+            // outside (-1, 1) through scalar libm's atanh and its error handling
+            if (any(neg)) num = sel(neg, Math::atanh(sel(neg, s, B(0.0))), num);
+            if (any(near)) num = sel(near, 0.5 * Math::log1p_fast(2 * s * (1 + s) / onepm), num);
+            r = sel(small, r, num / s);
         }
         return r;
     }
+    static B atan_ratio(const B& m) { return atan_ratio_m<false>(m, m); }
 
-    /// F(m) given 1 + m > 0 computed without cancellation: near m = -1 (m < -1/2) by
-    /// atanh(w) = log1p(2 w (1 + w) / (1 + m)) / 2, w^2 = -m, which loses nothing to 1 + m.
+    /// F(m) given 1 + m > 0 computed without cancellation (near m = -1 by the log1p form).
     static B atan_ratio_1pm(const B& onepm) {
-        const B m = onepm - 1;  // exact for onepm in [1/2, 2] (Sterbenz)
-        const M near = m < B(-0.5);
-        B r(0.0);
-        if (!all(near)) r = atan_ratio(sel(near, B(0.0), m));
-        if (any(near)) {
-            const B w = Math::sqrt(Math::abs(m));
-            r = sel(near, 0.5 * Math::log1p(2 * w * (1 + w) / onepm) / w, r);
-        }
-        return r;
+        return atan_ratio_m<true>(onepm - 1, onepm);  // onepm - 1 exact for onepm in [1/2, 2] (Sterbenz)
     }
 
     /// W = alpha2 s0^2 = s0 - c0^2 atanh(s0) (= c0^2 (s0/c0^2 - atanh s0)).
@@ -134,7 +137,7 @@ struct AnalyticKernel {
     /// the tail after m terms is below r^m; r <= 1/4 needs <= 30 terms. Lanes in `use` only.
     static B log_dd_series(const B& e1, const B& e2, const B& r, const M& use) {
         B hm2(1.0), hm1 = e1;  // h_0, h_1
-        B sum = 0.5 + e1 / 3, bound = r;
+        B sum = 0.5 + e1 * kernel_tables.inv[3], bound = r;
         for (int m = 2; m < 80; ++m) {
             const B h = e1 * hm1 - e2 * hm2;
             sum += h * kernel_tables.inv[m + 2];
@@ -156,12 +159,11 @@ struct AnalyticKernel {
     static B G(const B& a) { return log1p_ratio(-a); }
 
     /// Second divided difference g[u, u, v] of gfun, Delta = v - u given separately (exact),
-    /// gv = gfun(v), asinh_u = asinh(u) (shared with the caller).
+    /// gv = gfun(v), asinh_u = asinh(u) and S = sqrt(1 + u^2) (shared with the caller).
     /// For |Delta| < 1/2 (only near theta0 = 88 deg, u ~ 57) by Taylor's series about u, where
     /// the n-th term is below 720 Delta^5 / (5040 S^7) < 1e-17 by the seventh derivative;
     /// otherwise directly, losing about eps u / |Delta| < 1e-13 relative.
-    static B gdd(const B& u, const B& asinh_u, double gv, const B& Delta) {
-        const B S = Math::sqrt(1 + u * u);
+    static B gdd(const B& u, const B& S, const B& asinh_u, double gv, const B& Delta) {
         const M taylor = Math::abs(Delta) < B(0.5);
         B r(0.0);
         if (any(taylor)) {
@@ -175,9 +177,10 @@ struct AnalyticKernel {
             r = g2 / 2 + d * (f3 / 6 + d * (f4 / 24 + d * (f5 / 120 + d * (f6 / 720 + d * f7 / 5040))));
         }
         if (!all(taylor)) {
-            const B g1 = 2 / (S + u);                              // g'(u)
-            const B gdiv = (gv - (u / (S + u) + asinh_u)) / Delta;  // gfun(u) = u / (S + u) + asinh(u)
-            r = sel(taylor, r, (gdiv - g1) / Delta);
+            const B iSu = 1 / (S + u), iD = 1 / Delta;
+            const B g1 = 2 * iSu;                                // g'(u)
+            const B gdiv = (gv - (u * iSu + asinh_u)) * iD;  // gfun(u) = u / (S + u) + asinh(u)
+            r = sel(taylor, r, (gdiv - g1) * iD);
         }
         return r;
     }
@@ -187,29 +190,36 @@ struct AnalyticKernel {
     /// midair/launch.hpp; s0, c0 = sin, cos theta0 to an ulp with c0 = 0 exactly at 90 deg.
     static void solve(const B& V0, const B& s0, const B& c0, const B& k, double g, const Tan89& T89, B* out) {
         constexpr double rad2deg = 180 / std::numbers::pi;
-        const B V02g = V0 * V0 / g;
+        const double ig = 1 / g;  // g is one number for every lane: a scalar division
+        const B V02g = V0 * V0 * ig;
         const B p = k * V0 * V0;
         const M vertical = c0 == B(0.0);
 
         const B cs = sel(vertical, B(1.0), c0);  // c0 with the vertical lanes kept finite
-        const B A = sel(vertical, B(0.0), c0 * c0 * Math::log1p(s0 * (1 + s0 / (1 + c0)) / cs));  // c0^2 atanh(s0)
-        const B Ah = A / s0;  // log1p is accurate to an ulp or two, so is A/s0
+        // Divisions are the kernel's dearest arithmetic (a zmm division costs ~7 FMAs), so a
+        // denominator used more than once is inverted once; each product by a reciprocal
+        // adds at most half an ulp to what the quotient had (docs/performance.md).
+        const B ics = 1 / cs, is0 = 1 / s0;
+        const B A = sel(vertical, B(0.0), c0 * c0 * Math::log1p(s0 * (1 + s0 / (1 + c0)) * ics));  // c0^2 atanh(s0)
+        const B Ah = A * is0;  // log1p is accurate to an ulp or two, so is A/s0
         const B W = alpha2_s0sq(s0, c0, A);
-        const B alpha2 = W / (s0 * s0);
-        const B Wh = W / s0;
+        const B Wh = W * is0;
+        const B alpha2 = Wh * is0;
         const B P1 = 1 + p * (s0 + A);
+        const B iP1 = 1 / P1;
         const B rP1 = Math::sqrt(P1);
-        const B lam1 = 1 / rP1;
-        const B one_m_lam1 = p * (s0 + A) / P1 / (1 + lam1);
+        const B lam1 = rP1 * iP1;
+        const B one_m_lam1 = p * (s0 + A) * iP1 / (1 + lam1);
         const B logP1 = Math::log1p(p * (s0 + A));
 
         // ---- ascending branch: H, x_a, t_a (formulas (4))
-        const B E1 = 2 * p * A / P1, E2 = p * W / P1;
+        const B E1 = 2 * p * A * iP1, E2 = p * W * iP1;
         const B sq = Math::sqrt(E1 * E1 + 4 * E2);
         const B a1 = (E1 + sq) / 2;
         const B a2 = sel(E1 + sq > B(0.0), 2 * E2 / (E1 + sq), B(0.0));
         const M ser1 = a1 <= B(0.25);
-        const B w2 = p * (p * A * A + W * P1) / ((1 + p * s0) * (1 + p * s0));
+        const B i1ps0 = 1 / (1 + p * s0);
+        const B w2 = p * (p * A * A + W * P1) * (i1ps0 * i1ps0);
         const M wsmall = w2 < B(0.25);
         B l2(0.0);  // log1p(a2), shared by G(a1), G(a2) and x_a
         if (!all(ser1 && wsmall)) l2 = Math::log1p(a2);
@@ -217,26 +227,28 @@ struct AnalyticKernel {
         if (any(ser1)) Gdd = log_dd_series(E1, -E2, a1, ser1);
         // G(a1) = (log P1 + log1p(a2))/a1 by (1 - a1)(1 + a2) = 1/P1: no 1 - a1 to lose
         if (!all(ser1)) Gdd = sel(ser1, Gdd, ((logP1 + l2) / a1 - log1p_ratio(a2, l2)) / (a1 + a2));
-        const B H = V02g * s0 * s0 * Gdd / P1;
+        const B H = V02g * s0 * s0 * Gdd * iP1;
 
         B xa_ratio(0.0);
         if (any(wsmall)) xa_ratio = atan_ratio(sel(wsmall, -w2, B(0.0)));
         if (!all(wsmall)) xa_ratio = sel(wsmall, xa_ratio, (l2 + 0.5 * logP1) / Math::sqrt(w2));
-        const B xi_a = V02g * s0 * xa_ratio / (1 + p * s0);  // x_a / c0
+        const B xi_a = V02g * s0 * xa_ratio * i1ps0;  // x_a / c0
         const B x_a = c0 * xi_a;
 
         const B N = one_m_lam1 * Ah + Wh;
-        const B a2X = alpha2 * lam1 + p * Ah / P1;
-        const B t_a = V0 / g * N / (rP1 * a2X) * atan_ratio(p * alpha2 * N * N / (P1 * a2X * a2X));
+        const B a2X = alpha2 * lam1 + p * Ah * iP1;
+        const B Nr = N / (rP1 * a2X);  // P1 a2X^2 = (rP1 a2X)^2
+        const B t_a = V0 / g * Nr * atan_ratio(p * alpha2 * Nr * Nr);
 
         // ---- descending branch: point A1 (x1, y1) and L of (6)
         const B K1 = 2 * p * Ah * (1 + s0);
         // M1 = b4^2 z1^2 = (4 p P1 alpha2 (1 + s0)^2 - K1^2) / (K1 + 2 P1)^2 tends to -1 for tiny
         // angles under heavy drag, where atanh is ill-conditioned; 1 + M1 is a sum of positive
         // terms: 4 P1 (K1 + P1 + p alpha2 (1 + s0)^2) / (K1 + 2 P1)^2
-        const B onep_M1 = 4 * P1 * (K1 + P1 + p * alpha2 * (1 + s0) * (1 + s0)) / ((K1 + 2 * P1) * (K1 + 2 * P1));
-        const B xi_1 = V02g * (1 + s0) * atan_ratio_1pm(onep_M1) / (P1 + K1 / 2);  // (x1 - x_a)/c0
-        const B E1d = K1 / P1, E2d = p * alpha2 * (1 + s0) * (1 + s0) / P1;
+        const B iK = 1 / (K1 + 2 * P1);
+        const B onep_M1 = 4 * P1 * (K1 + P1 + p * alpha2 * (1 + s0) * (1 + s0)) * (iK * iK);
+        const B xi_1 = 2 * V02g * (1 + s0) * atan_ratio_1pm(onep_M1) * iK;  // (x1 - x_a)/c0
+        const B E1d = K1 * iP1, E2d = p * alpha2 * (1 + s0) * (1 + s0) * iP1;
         // R = integral_0^1 t dt / (1 + E1d t + E2d t^2)
         const B r = root_radius(-E1d, E2d);
         const B disc = E1d * E1d - 4 * E2d;
@@ -253,23 +265,25 @@ struct AnalyticKernel {
         if (any(cplxR)) {
             // complex or close roots, both of modulus > 1/4: the paper's closed form, whose
             // two terms are then of the same size as the result (loss of a few ulps)
-            const B J = 2 / (2 + E1d) * atan_ratio(sel(cplxR, (4 * E2d - E1d * E1d) / ((2 + E1d) * (2 + E1d)), B(0.0)));
+            const B q = 1 / (2 + E1d);
+            const B J = 2 * q * atan_ratio(sel(cplxR, (4 * E2d - E1d * E1d) * (q * q), B(0.0)));
             R = sel(cplxR, (Math::log1p(E1d + E2d) - E1d * J) / (2 * E2d), R);
         }
-        const B Y1 = V02g * (1 + s0) * (1 + s0) * R / P1;  // H - y1
+        const B Y1 = V02g * (1 + s0) * (1 + s0) * R * iP1;  // H - y1
         const B xi1 = xi_a + xi_1;                          // x1 / c0
         // Formula (6), L = x1 (1 + (lam2 - 1)^2 / (lam3 - 1)), lam2 = x_a/x1, lam3 = H/y1, with
         // y1 = H - Y1, is x1 + (x1 - x_a)^2 (H - Y1) / (x1 Y1): at small angles the two terms
         // nearly cancel. Expanded, it is a sum of positive terms:
         //   L = (Y1 x_a (x_a + 2 (x1 - x_a)) + (x1 - x_a)^2 H) / (x1 Y1),
         //   L - x_a = (x1 - x_a) (Y1 x_a + (x1 - x_a) H) / (x1 Y1).
-        const B Lam = (Y1 * xi_a * (xi_a + 2 * xi_1) + xi_1 * xi_1 * H) / (xi1 * Y1);  // L / c0
-        const B Lam_m_xa = xi_1 * (Y1 * xi_a + xi_1 * H) / (xi1 * Y1);                // (L - x_a) / c0
+        const B iXY = 1 / (xi1 * Y1);
+        const B Lam = (Y1 * xi_a * (xi_a + 2 * xi_1) + xi_1 * xi_1 * H) * iXY;  // L / c0
+        const B Lam_m_xa = xi_1 * (Y1 * xi_a + xi_1 * H) * iXY;                // (L - x_a) / c0
 
         out[0] = c0 * Lam;
         out[1] = x_a;
         out[2] = H;
-        out[3] = 2 * Math::sqrt(2 * H / g);                                           // (8)
+        out[3] = 2 * Math::sqrt(2 * H * ig);                                           // (8)
         out[4] = t_a;
         out[5] = -Math::atan2(H * Lam, c0 * Lam_m_xa * Lam_m_xa) * rad2deg;  // (8)
 
@@ -283,14 +297,15 @@ struct AnalyticKernel {
             // without the cancellation of 1 - s0, so c1 keeps c0's relative precision near
             // vertical (45 + theta0/2 rounded to ulp(90) would cost c1 up to 1e-8 there)
             const B s1 = Math::sqrt(0.5 * (1 + s0)), c1 = sel(drag, c0, B(1.0)) / (2 * s1);
-            const B u1 = (1 + s0) / cs;
+            const B ic1 = 1 / c1;                // = sqrt(1 + u1^2), no square root
+            const B u1 = (1 + s0) * ics;
             // tan 89 - u1 = sin(89 deg - theta1) / (cos 89 deg cos theta1), no cancellation
             // sin(89 deg - theta1) = c1 cos 1 deg - s1 sin 1 deg: it cancels near theta0 = 88
             // deg, but there Delta only enters the Taylor series of gdd, whose leading term does
             // not depend on it, and beta2 = 1 + gdd takes gdd's error times |gdd| < 1e-3
             const B Delta = (c1 * T89.cos1 - s1 * T89.sin1) / (T89.cos89 * c1);
-            const B asinh_u1 = Math::log1p(s1 * (1 + s1 / (1 + c1)) / c1);  // asinh(tan theta1) = atanh(s1)
-            const B beta2 = 1 + gdd(u1, asinh_u1, T89.g89, Delta);
+            const B asinh_u1 = Math::log1p(s1 * (1 + s1 / (1 + c1)) * ic1);  // asinh(tan theta1) = atanh(s1)
+            const B beta2 = 1 + gdd(u1, ic1, asinh_u1, T89.g89, Delta);
             // With beta1 + 2 beta2 u1 = 2/c1 (beta's definition) the argument of F is
             //   m = c1^2 (4 q beta2 - beta1^2)/4 = c1^2 beta2 (P1/c + f1) - 1,
             // so 1 + m = beta2 (P1 / (4 p s1^2) + s1 + c1^2 asinh(u1)), a sum of positive terms

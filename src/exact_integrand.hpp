@@ -119,7 +119,7 @@ struct ExactIntegrand {
         // atanh(sp) = log1p(sp (1 + sp/(1 + cp)) / cp) = log1p(sp (1 + cp + sp) q), q = 1/((1 + cp) cp)
         const B q = 1 / ((1 + d.cp) * d.cp);
         d.rcp = (1 + d.cp) * q;
-        d.at = Math::log1p_integrand(d.sp * (1 + d.cp + d.sp) * q);
+        d.at = Math::log1p_fast(d.sp * (1 + d.cp + d.sp) * q);
         d.den = d.cp * d.cp * P.P1 + P.p * P.c0 * P.c0 * (d.sp + d.cp * d.cp * d.at);
         d.rden = 1 / d.den;
         return d;

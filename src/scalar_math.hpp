@@ -23,7 +23,7 @@ struct ScalarMath {
     static double sqrt(double x) { return std::sqrt(x); }
     static std::pair<double, double> sincos(double x) { return {std::sin(x), std::cos(x)}; }
     static double log1p(double x) { return std::log1p(x); }
-    static double log1p_integrand(double x) { return std::log1p(x); }
+    static double log1p_fast(double x) { return std::log1p(x); }
     static double asinh(double x) { return std::asinh(x); }
     static double atan(double x) { return std::atan(x); }
     static double atanh(double x) { return std::atanh(x); }

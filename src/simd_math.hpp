@@ -7,8 +7,9 @@
 //  * xsimd 8.1: sqrt, sincos, the analytic lanes' log1p (0.8 ulp against libmvec's 1.9),
 //    and everything when built without libmvec (-DMIDAIR_LIBMVEC=OFF or an older glibc);
 //  * glibc's vector math library libmvec (glibc >= 2.35: _ZGVbN2v_ names for SSE2,
-//    _ZGVdN4v_ for AVX2, _ZGVeN8v_ for AVX-512): atan, atanh, atan2, and log1p and asinh
-//    inside the exact model's integrands, each 1.8-2.7x faster than xsimd's
+//    _ZGVdN4v_ for AVX2, _ZGVeN8v_ for AVX-512): atan, atanh, atan2, asinh, and log1p_fast
+//    (the exact model's integrands, two rare branches of the analytic lanes), each
+//    1.8-2.7x faster than xsimd's
 //    (bench/simd_functions.cpp; docs/performance.md has the table).
 // tests/test_batch.cpp and tests/test_exact.cpp hold every lane against the scalar code
 // and the high-precision references on every instruction set.
@@ -57,15 +58,18 @@ struct SimdMath {
     /// xsimd's log1p (0.8 ulp) where a result inherits the call's ulps (the analytic lanes)
     static B log1p(const B& x) { return xsimd::log1p(x); }
 #if defined(MIDAIR_HAVE_LIBMVEC)
-    /// libmvec's log1p (up to 2 ulp, about twice as fast) inside a quadrature's integrand,
-    /// where the rule averages the calls' rounding (the exact model's integrands)
-    static B log1p_integrand(const B& x) { return B(MIDAIR_MVEC(log1p, v)(x)); }
+    /// libmvec's log1p (up to 2 ulp, about 2.7x as fast) where no result inherits the call's
+    /// ulps: inside a quadrature's integrand, where the rule averages the calls' rounding
+    /// (the exact model), and the analytic lanes' rarer branches whose every output's worst
+    /// error against scalar and the 80-digit reference was measured unchanged with it (the
+    /// realR roots' G and F near m = -1; tests/test_batch.cpp)
+    static B log1p_fast(const B& x) { return B(MIDAIR_MVEC(log1p, v)(x)); }
     static B atan(const B& x) { return B(MIDAIR_MVEC(atan, v)(x)); }
     static B atanh(const B& x) { return B(MIDAIR_MVEC(atanh, v)(x)); }
     static B asinh(const B& x) { return B(MIDAIR_MVEC(asinh, v)(x)); }
     static B atan2(const B& y, const B& x) { return B(MIDAIR_MVEC(atan2, vv)(y, x)); }
 #else
-    static B log1p_integrand(const B& x) { return xsimd::log1p(x); }
+    static B log1p_fast(const B& x) { return xsimd::log1p(x); }
     static B atan(const B& x) { return xsimd::atan(x); }
     static B atanh(const B& x) { return xsimd::atanh(x); }
     static B asinh(const B& x) { return xsimd::asinh(x); }

@@ -146,6 +146,14 @@ TEST(Helpers, AtanRatioBothBranches) {
         std::complex<double> b = std::sqrt(std::complex<double>(m));
         double want = m == 0 ? 1.0 : (std::atan(b) / b).real();
         EXPECT_NEAR(detail::ScalarAnalytic::atan_ratio(m), want, 4 * eps * want) << m;
+        // the same from 1 + m (exact for these m): below m = -1/2 by the log1p form
+        EXPECT_NEAR(detail::ScalarAnalytic::atan_ratio_1pm(1 + m), want, 4 * eps * want) << m;
+    }
+    // near m = -1, where only 1 + m carries the information: F = atanh(w)/w, w = sqrt(-m)
+    for (double d : {1e-300, 1e-12, 0.01, 0.3}) {
+        // atanh(w) = log((1 + w)^2 / (1 - w^2)) / 2 = log1p(w) - log(d)/2, no cancellation
+        long double w = std::sqrt(1.0L - d), want = (std::log1p(w) - std::log((long double)d) / 2) / w;
+        EXPECT_NEAR(detail::ScalarAnalytic::atan_ratio_1pm(d), double(want), 4 * eps * double(want)) << d;
     }
 }
 
