@@ -32,9 +32,9 @@ template <class B, class Math>
 struct ExactIntegrand {
     using M = typename Math::mask;
 
-    /// asinh(z)/z: below |z| = 1/8 the series sum (-1)^n (2n)! / (4^n (n!)^2 (2n+1)) z^(2n),
+    /// asinh(z)/z for |z| < 1/8 by the series sum (-1)^n (2n)! / (4^n (n!)^2 (2n+1)) z^(2n),
     /// 13 terms in Horner form (the first one left out is below 8^-26/27 < 1e-24)
-    static B asinh_ratio(const B& z) {
+    static B asinh_series(const B& z) {
         static constexpr auto c = [] {
             std::array<double, 13> r{};
             double coef = 1;
@@ -42,14 +42,17 @@ struct ExactIntegrand {
             for (int n = 1; n < 13; ++n) coef *= -(2.0 * n - 1) / (2.0 * n), r[n] = coef / (2 * n + 1);
             return r;
         }();
+        const B z2 = z * z;
+        B h(c[12]);
+        for (int n = 11; n >= 0; --n) h = h * z2 + c[n];
+        return h;
+    }
+
+    /// asinh(z)/z for any z: the series below |z| = 1/8
+    static B asinh_ratio(const B& z) {
         const M small = Math::abs(z) < B(0.125);
         B r(0.0);
-        if (Math::any(small)) {
-            const B z2 = z * z;
-            B h(c[12]);
-            for (int n = 11; n >= 0; --n) h = h * z2 + c[n];
-            r = h;
-        }
+        if (Math::any(small)) r = asinh_series(z);
         if (!Math::all(small)) {
             const B zs = Math::sel(small, B(1.0), z);
             r = Math::sel(small, r, Math::asinh(zs) / zs);
@@ -57,15 +60,22 @@ struct ExactIntegrand {
         return r;
     }
 
-    /// f[u, v] = (f(v) - f(u)) / (v - u) for 0 <= u <= v, without cancellation; Su = sqrt(1 +
-    /// u^2), Sv = sqrt(1 + v^2). f(v) - f(u) = (v - u) (first + asinh part): first = (u + v)(1 +
-    /// u^2 + v^2) / d1, the asinh part asinh((v - u) sigma) / (v - u) with sigma = (u + v) / d2.
-    static B f_divdiff(const B& u, const B& Su, double v, double Sv) {
+    /// w f[u, v], f[u, v] = (f(v) - f(u)) / (v - u) for 0 <= u <= v, without cancellation, given
+    /// w_dv = w / (v - u) from an identity of the caller's (no division by the difference);
+    /// Su = sqrt(1 + u^2), Sv = sqrt(1 + v^2). f(v) - f(u) = (v - u) (first + asinh part):
+    /// first = (u + v)(1 + u^2 + v^2) / d1, the asinh part asinh(z) / (v - u), z = (v - u) sigma,
+    /// sigma = (u + v) / d2: w_dv asinh(z), or w sigma asinh(z)/z by its series for |z| < 1/8.
+    static B f_divdiff_times(const B& u, const B& Su, double v, double Sv, const B& w, const B& w_dv) {
         const B d1 = v * Sv + u * Su, d2 = v * Su + u * Sv;
         const B R = 1 / (d1 * d2);  // d1 d2 <= 4 (1 + v^2)^2: no overflow for any angle below 90 deg
         const B first = (u + v) * (1 + u * u + v * v) * d2 * R;
         const B sigma = (u + v) * d1 * R;
-        return first + sigma * asinh_ratio((v - u) * sigma);
+        const B z = (v - u) * sigma;
+        const M small = Math::abs(z) < B(0.125);
+        B r(0.0);
+        if (Math::any(small)) r = w * sigma * asinh_series(z);
+        if (!Math::all(small)) r = Math::sel(small, r, w_dv * Math::asinh(z));
+        return w * first + r;
     }
 
     /// the integrands x, y, t at t (x alone for the tail; fy, ft are then zero)
@@ -76,8 +86,9 @@ struct ExactIntegrand {
             const B cs = P.c0 * cd + P.s0 * sd;     // a sum of positive terms up to 90 deg
             const B rcs = 1 / cs;
             const B tn = (P.s0 * cd - P.c0 * sd) * rcs;
-            // sqrt(1 + tan^2 theta) = 1/cos theta = rcs (no square root)
-            const B den = cs * cs + P.p * P.c0 * sd * cs * f_divdiff(Math::max(tn, B(0.0)), rcs, P.u0, P.Su0);
+            // sqrt(1 + tan^2 theta) = 1/cos theta = rcs (no square root); u0 - tan theta =
+            // sin delta / (c0 cs), so (p c0 sd cs) / (u0 - tan theta) = p c0^2 cs^2
+            const B den = cs * cs + f_divdiff_times(Math::max(tn, B(0.0)), rcs, P.u0, P.Su0, P.p * P.c0 * sd * cs, P.p * P.c0 * P.c0 * cs * cs);
             const B rden = 1 / den;
             const B V2 = P.W2 * rden;
             fx = V2, fy = V2 * tn, ft = V0c0 * Math::sqrt(den) * rden * rcs;
