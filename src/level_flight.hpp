@@ -12,10 +12,10 @@ namespace midair::detail {
 /// The approximations assume launch and landing at y = 0 in still air: invalid_input("wind"
 /// or "height") otherwise, naming the model's formulas ("formulas (4)-(8)").
 inline void require_level_still_air(const Launch& launch, std::string_view model, std::string_view formulas) {
+    if (launch.wind == 0 && launch.height == 0) return;  // no message built (no allocation) on the hot path
     const std::string who = "0 for the " + std::string(model) + " model: " + std::string(formulas);
     if (launch.wind != 0) throw invalid_input("wind", format_value(launch.wind), who + " assume still air (use the exact or rk4 model)");
-    if (launch.height != 0)
-        throw invalid_input("height", format_value(launch.height), who + " assume launch and landing at y = 0 (use the exact or rk4 model)");
+    throw invalid_input("height", format_value(launch.height), who + " assume launch and landing at y = 0 (use the exact or rk4 model)");
 }
 
 /// The curve through (0, 0), the apex (s_a, H) and (S, 0): y(s) = H s (S - s) / (s_a^2 +

@@ -27,7 +27,9 @@ struct ScalarMath {
     static double asinh(double x) { return std::asinh(x); }
     static double atan(double x) { return std::atan(x); }
     static double atanh(double x) { return std::atanh(x); }
-    static double atan2(double y, double x) { return std::atan2(y, x); }
+    /// atan(y/x) for x > 0 (glibc's atan2 costs 16 ns here against 10 for the division and
+    /// atan; half an ulp more, in the argument, whose condition in atan is below 1)
+    static double atan2(double y, double x) { return x > 0 ? std::atan(y / x) : std::atan2(y, x); }
 };
 
 /// The analytic model on one launch (analytic.cpp).
