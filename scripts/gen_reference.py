@@ -26,7 +26,8 @@ exactly the input that was used here. Angles are in degrees, converted at full p
 Categories (column `category`): table1, random, small_angle, large_angle, tiny_p, huge_p,
 branch_b4 (4 b1 b2 = 1, where b4 switches between real and imaginary), branch_d2
 (4 d0 d1 = 1), near88 (theta1 = 89 deg, where beta2 of (7) is 0/0 and has a limit),
-k_zero (parabola), vertical. `height` (exact model from a launch height, its own table):
+k_zero (parabola), vertical, ascent_switch (analytic only: the ascent's root a1 in (0.2,
+0.7), around the kernel's series switch). `height` (exact model from a launch height, its own table):
 height, steep, terminal.
 """
 import random
@@ -205,6 +206,16 @@ def bisect(fn, lo, hi, n=200):
 
 
 # ---------------------------------------------------------------- cases
+def ascent_a1(V0, deg, k):
+    """The larger root a1 of the ascent's quadratic: b1 - u - b2 u^2 with u = tan(theta0) t is
+    b1 (1 - a1 t)(1 + a2 t) (the notation of src/analytic_kernel.hpp), from the printed
+    constants; it selects launches, the reference values do not use it."""
+    c = printed_constants(V0, deg, k)
+    u0 = tan(c["th0"])
+    E1, E2 = u0 / c["b1"], u0**2 * c["b2"] / c["b1"]
+    return (E1 + sqrt(E1**2 + 4 * E2)) / 2
+
+
 def cases(kind):
     rnd = random.Random(20261214)
     out = []
@@ -264,6 +275,20 @@ def cases(kind):
         out.append(("k_zero", 30.0, a, 0.0))
     for p in (1e-6, 1e-2, 1.0, 30.0, 1e3):
         out.append(("vertical", 50.0, 90.0, p / 2500))
+    if kind == "analytic":
+        # ascent_switch: launches whose ascent root a1 lies in (0.2, 0.7), around the kernel's
+        # switch between the series for G[a1, -a2] and its closed form, which cancels by about
+        # 2/(a1 + a2) (the switch at 0.25 gave up to 25 eps in H; at 0.5 it gives <= 8.3).
+        # A generator of their own, so that the cases above are unchanged.
+        rs = random.Random(20261216)
+        n = 0
+        while n < 120:
+            V0, p = 10 ** rs.uniform(-2, 4), 10 ** rs.uniform(-3, 4)
+            a = 10 ** rs.uniform(-6, 1.95) if rs.random() < 0.5 else rs.uniform(0.01, 89.9)
+            V0, a, k = d(V0), d(a), d(p / V0**2)
+            if 0.2 < ascent_a1(V0, a, k) < 0.7:
+                out.append(("ascent_switch", V0, a, k))
+                n += 1
     return [(c[0], d(c[1]), d(c[2]), d(c[3]), d(c[4]) if len(c) > 4 else G) for c in out]
 
 

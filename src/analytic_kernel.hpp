@@ -134,7 +134,8 @@ struct AnalyticKernel {
     /// G[x, y] = integral_0^1 t dt / (1 - e1 t + e2 t^2), e1 = x + y, e2 = x y, by its power
     /// series sum_m h_m/(m+2), h_m = e1 h_(m-1) - e2 h_(m-2) (complete homogeneous polynomials
     /// of the roots x, y, real or complex). |h_m| <= (m+1) r^m with r = max(|x|, |y|), so
-    /// the tail after m terms is below r^m; r <= 1/4 needs <= 30 terms. Lanes in `use` only.
+    /// the tail after m terms is below r^m; r <= 1/4 needs <= 30 terms, r <= 1/2 <= 62.
+    /// Lanes in `use` only.
     static B log_dd_series(const B& e1, const B& e2, const B& r, const M& use) {
         B hm2(1.0), hm1 = e1;  // h_0, h_1
         B sum = 0.5 + e1 * kernel_tables.inv[3], bound = r;
@@ -217,7 +218,10 @@ struct AnalyticKernel {
         const B sq = Math::sqrt(E1 * E1 + 4 * E2);
         const B a1 = (E1 + sq) / 2;
         const B a2 = sel(E1 + sq > B(0.0), 2 * E2 / (E1 + sq), B(0.0));
-        const M ser1 = a1 <= B(0.25);
+        // The closed form G[a1, -a2] = (G(a1) - G(-a2)) / (a1 + a2) cancels by about 2/(a1 + a2)
+        // (both G are 1 + O(a)): the series up to a1 = 1/2, so that the loss stays near 4 (at
+        // 1/4 it was 8: up to 25 eps in H on random launches; tests' category ascent_switch)
+        const M ser1 = a1 <= B(0.5);
         const B i1ps0 = 1 / (1 + p * s0);
         const B w2 = p * (p * A * A + W * P1) * (i1ps0 * i1ps0);
         const M wsmall = w2 < B(0.25);
