@@ -150,6 +150,22 @@ struct AnalyticKernel {
         return sum;
     }
 
+    /// phi(a) = -log(1 - a) - a for 0 < a <= 3/4 from a alone, without cancellation: with
+    /// z = a/(2 - a), -log(1 - a) = 2 atanh(z) and a = 2z/(1 + z), so phi = 2z^2/(1 + z) +
+    /// 2 sum_{n>=1} z^(2n+1)/(2n+1), every term positive; z <= 3/5, so the terms fall by z^2
+    /// <= 0.36 (<= 40 of them). Lanes in `use` only.
+    static B log_minus_linear(const B& a, const M& use) {
+        const B z = a / (2 - a), z2 = z * z;
+        B pw = z, sum(0.0);
+        for (int n = 1; n < 60; ++n) {
+            pw *= z2;
+            const B t = pw * kernel_tables.inv[2 * n + 1];
+            sum += t;
+            if (all(!use || t < 0.125 * eps * sum)) break;
+        }
+        return 2 * z2 / (1 + z) + 2 * sum;
+    }
+
     /// max(|x|, |y|) for the roots x, y of z^2 - e1 z + e2 (real or complex).
     static B root_radius(const B& e1, const B& e2) {
         const B disc = e1 * e1 - 4 * e2;
@@ -230,7 +246,18 @@ struct AnalyticKernel {
         B Gdd(0.0);
         if (any(ser1)) Gdd = log_dd_series(E1, -E2, a1, ser1);
         // G(a1) = (log P1 + log1p(a2))/a1 by (1 - a1)(1 + a2) = 1/P1: no 1 - a1 to lose
-        if (!all(ser1)) Gdd = sel(ser1, Gdd, ((logP1 + l2) / a1 - log1p_ratio(a2, l2)) / (a1 + a2));
+        if (!all(ser1)) {
+            // G(a1) - G(-a2) = (G(a1) - 1) + (1 - G(-a2)), both >= 0. Up to a1 = 3/4 the first
+            // from a1 alone (log_minus_linear): the closed form's -log(1 - a1) = log P1 +
+            // log1p(a2) carries errors of its own, independent of a1's, that the cancellation
+            // amplified (up to 15 eps in theta_d, 13 in H just above a1 = 1/2), while the true
+            // function's condition in a1 is ~0.6 there. Beyond 3/4 the closed form (loss <= 2.2).
+            const M mid = !ser1 && a1 <= B(0.75);
+            B num(0.0);
+            if (any(mid)) num = log_minus_linear(sel(mid, a1, B(0.5)), mid) / a1 + (1 - log1p_ratio(a2, l2));
+            if (!all(ser1 || mid)) num = sel(mid, num, (logP1 + l2) / a1 - log1p_ratio(a2, l2));
+            Gdd = sel(ser1, Gdd, num / (a1 + a2));
+        }
         const B H = V02g * s0 * s0 * Gdd * iP1;
 
         B xa_ratio(0.0);

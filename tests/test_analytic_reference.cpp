@@ -7,9 +7,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 
+#include "angles.hpp"
 #include "midair/analytic.hpp"
 #include "reference.hpp"
+#include "scalar_math.hpp"
 
 namespace {
 
@@ -51,6 +54,63 @@ TEST(AnalyticReference, AroundTheAscentSeriesSwitch) {
     }
     EXPECT_EQ(n, 120);
     for (int i = 0; i < 7; ++i) std::printf("analytic near the ascent's series switch: worst %-12s %.2f eps\n", test::names[i], worst[i] / eps);
+}
+
+// The implementation against the same formulas in long double (x86's 64-bit mantissa: 11
+// more bits, so that the rounding a cancellation amplifies is measured, where no reference
+// table has a launch): 5*10^5 launches drawn over the whole domain (V0 1e-2..1e4 m/s, p
+// 1e-12..1e8 and 0, angles uniform or log-close to 0 and 90 deg). The long double
+// evaluation shares the double coefficient tables and the constants of 89 deg, worth up to
+// half an eps of its own. Over 2*10^7 such launches the worst measured 3.8, 1.5, 9.5, 4.9,
+// 4.9, 8.8, 9.4 eps (x_as near theta0 = 88 deg); 16 eps is 1.7 times the worst; the
+// session-start code of 2026-12-16 measured 27 eps in H and theta_d and fails it.
+struct LongDoubleMath {
+    using L = long double;
+    using mask = bool;
+    static bool any(bool m) { return m; }
+    static bool all(bool m) { return m; }
+    static L sel(bool m, L a, L b) { return m ? a : b; }
+    static L abs(L x) { return std::fabs(x); }
+    static L sqrt(L x) { return std::sqrt(x); }
+    static L log1p(L x) { return std::log1p(x); }
+    static L log1p_fast(L x) { return std::log1p(x); }
+    static L atan(L x) { return std::atan(x); }
+    static L atanh(L x) { return std::atanh(x); }
+    static L atan2(L y, L x) { return std::atan2(y, x); }
+};
+TEST(AnalyticReference, WholeDomainAgainstLongDouble) {
+    if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "long double has no more bits than double here";
+    using LD = long double;
+    std::mt19937_64 rng(20261216);
+    std::uniform_real_distribution<double> U(0, 1);
+    const detail::Tan89& t89 = detail::tan89_constants();
+    std::array<double, 7> worst{};
+    for (int n = 0; n < 500000;) {
+        const double v0 = std::pow(10, -2 + 6 * U(rng)), p = U(rng) < 0.02 ? 0 : std::pow(10, -12 + 20 * U(rng)), u = U(rng);
+        double deg = u < 0.1 ? std::pow(10, -10 + 11 * U(rng)) : (u < 0.2 ? 90 - std::pow(10, -8 + 9 * U(rng)) : 90 * U(rng));
+        deg = std::clamp(deg, 1e-10, 90.0);
+        const double k = p / (v0 * v0);
+        if (k != 0 && k * v0 * v0 < 1e-200) continue;
+        ++n;
+        const detail::SinCos sc = detail::sincos_deg(deg);
+        double o[7];
+        LD r[7];
+        detail::ScalarAnalytic::solve(v0, sc.s, sc.c, k, 9.81, t89, o);
+        detail::scalar_kernel::AnalyticKernel<LD, LongDoubleMath>::solve(v0, sc.s, sc.c, k, 9.81, t89, r);
+        const LD scale = LD(v0) * v0 / 9.81;
+        for (int j = 0; j < 7; ++j) {
+            if (std::isinf(r[j])) {  // x_as for k = 0
+                EXPECT_EQ(o[j], double(r[j]));
+                continue;
+            }
+            const LD d = std::fabs(o[j] - r[j]);
+            double e = double(r[j] != 0 ? d / std::fabs(r[j]) : d / scale);
+            if (j == 0 || j == 1 || j == 6) e = std::min(e, double(d / scale));  // lengths that vanish at 90 deg: absolute
+            EXPECT_LE(e, 16 * eps) << test::names[j] << " v0=" << v0 << " angle=" << deg << " k=" << k;
+            worst[j] = std::max(worst[j], e);
+        }
+    }
+    for (int i = 0; i < 7; ++i) std::printf("analytic vs long double, 5e5 launches: worst %-12s %.2f eps\n", test::names[i], worst[i] / eps);
 }
 
 // The paper's own k -> 0 check (section 4): V0 = 80 m/s, 45 deg, k = 1e-13, where the

@@ -157,6 +157,16 @@ TEST(Helpers, AtanRatioBothBranches) {
     }
 }
 
+// phi(a) = -log(1 - a) - a by its series in z = a/(2 - a) against long double's log1p (11
+// more bits; the cancellation there is at most 3.6 on [1/2, 3/4], so the reference keeps
+// ~2^-61): every term is positive, so ~2 ulp (z's rounding) is what it may lose.
+TEST(Helpers, LogMinusLinearSeries) {
+    for (double a : {0.5, 0.55, 0.6, 0.65, 0.7, 0.75}) {
+        const long double want = -std::log1p(-(long double)a) - a;
+        EXPECT_NEAR(detail::ScalarAnalytic::log_minus_linear(a, true), double(want), 4 * eps * double(want)) << a;
+    }
+}
+
 // The series for G[x, y] against the closed form where both are accurate.
 TEST(Helpers, LogDividedDifferenceSeries) {
     auto G = [](double a) { return -std::log1p(-a) / a; };

@@ -12,10 +12,10 @@
 // reproduces the vertical throw, theta0 -> 0 stays finite, and the removable 0/0 of (7)
 // at theta0 = 88 deg (where theta1 = 89 deg) is evaluated by its Taylor series.
 // Accuracy of this implementation against an 80-digit evaluation of the formulas as
-// printed: at most 6.5 eps (1.4e-15) relative on every output over 962 launches that span
+// printed: at most 6 eps (1.3e-15) relative on every output over 962 launches that span
 // the domain, 600 of them at random, 120 around a series switch (measured in
-// tests/test_analytic_reference.cpp; docs/accuracy.md has the table), and at most 8.3 eps
-// on 3900 more drawn over the domain.
+// tests/test_analytic_reference.cpp; docs/accuracy.md has the table), and at most 9.5 eps
+// against the same formulas in long double over 2e7 launches drawn over the domain.
 //
 // At k = 0 the formulas reduce to the parabola (10) and asymptote_x is none.
 #pragma once
