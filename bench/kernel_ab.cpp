@@ -6,7 +6,7 @@
 // src/simd_math.hpp in A/ and the working tree's in B/ (the #pragma once lines removed, so
 // that identical copies are still read twice), each compiled into a namespace of its own.
 //
-// Inputs: the launches of bench/midair_bench.cpp (27: three balls, 5-85 deg), as
+// Inputs: the benchmarks' launches (bench/bench_launches.hpp, 27: three balls, 5-85 deg), as
 //  * mixed:   4096 lanes cycling through the 27, so neighbouring lanes differ (as
 //             BM_analytic_batch);
 //  * uniform: each vector of lanes one launch (the same work without divergent branches);
@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "analytic_constants.hpp"
+#include "bench_launches.hpp"
 #include "exact_kernel.hpp"
 
 #define MIDAIR_SIMD_NS ab_a
@@ -45,11 +46,9 @@ struct Lanes {
     std::vector<double> v0, deg, k;
 };
 
-Lanes launches(int kind) {
-    const double balls[3][2] = {{55, 0.000625}, {80, 0.022}, {70, 0.002}};
+Lanes lanes_of(int kind) {
     Lanes base, r;
-    for (auto& b : balls)
-        for (double a = 5; a < 90; a += 10) base.v0.push_back(b[0]), base.deg.push_back(a), base.k.push_back(b[1]);
+    for (const midair::Launch& l : midair::bench::launches()) base.v0.push_back(l.v0), base.deg.push_back(l.angle_deg), base.k.push_back(l.k);
     for (std::size_t i = 0; i < lanes; ++i) {
         if (kind == 2) {
             r.v0.push_back(50), r.deg.push_back(1 + 88.0 * double(i) / lanes), r.k.push_back(0.005);
@@ -63,7 +62,7 @@ Lanes launches(int kind) {
 
 template <class Kernel>
 void analytic(benchmark::State& state) {
-    const Lanes L = launches(int(state.range(0)));
+    const Lanes L = lanes_of(int(state.range(0)));
     const Tan89& t89 = tan89_constants();
     constexpr double rad = std::numbers::pi / 180;
     for (auto _ : state) {
@@ -85,12 +84,11 @@ void analytic(benchmark::State& state) {
 template <class Integrand>
 void exact(benchmark::State& state) {
     const bool up = state.range(0) == 0;
-    const Lanes L = launches(0);
     std::vector<ExactPiece> P;
     std::vector<double> span;
-    for (std::size_t j = 0; j < 27; ++j) {
-        const double V0 = L.v0[j], th = L.deg[j] * std::numbers::pi / 180, s0 = std::sin(th), c0 = std::cos(th);
-        const double p = L.k[j] * V0 * V0, u0 = s0 / c0, A = c0 * c0 * std::atanh(s0);
+    for (const midair::Launch& l : midair::bench::launches()) {
+        const double V0 = l.v0, th = l.angle_deg * std::numbers::pi / 180, s0 = std::sin(th), c0 = std::cos(th);
+        const double p = l.k * V0 * V0, u0 = s0 / c0, A = c0 * c0 * std::atanh(s0);
         P.push_back({up ? ExactPiece::up : ExactPiece::down_phi, V0, s0, c0, u0, std::sqrt(1 + u0 * u0), p, 1 + p * (s0 + A), V0 * V0 * c0 * c0});
         span.push_back(up ? th : std::numbers::pi / 3);
     }

@@ -6,19 +6,12 @@
 #include <numbers>
 #include <vector>
 
+#include "bench_launches.hpp"
 #include "midair/midair.hpp"
 
 namespace {
 
-// A fixed spread of launches over the paper's range of inputs (angles 5..85 deg, the three
-// balls' k at their speeds), so that no model is measured on a single lucky input.
-std::vector<midair::Launch> launches() {
-    std::vector<midair::Launch> v;
-    const double balls[3][2] = {{55, 0.000625}, {80, 0.022}, {70, 0.002}};
-    for (auto& b : balls)
-        for (double a = 5; a < 90; a += 10) v.push_back({b[0], a, b[1], 9.81});
-    return v;
-}
+using midair::bench::launches;
 
 template <class F>
 void run(benchmark::State& state, F f) {

@@ -253,9 +253,10 @@ struct AnalyticKernel {
             // amplified (up to 15 eps in theta_d, 13 in H just above a1 = 1/2), while the true
             // function's condition in a1 is ~0.6 there. Beyond 3/4 the closed form (loss <= 2.2).
             const M mid = !ser1 && a1 <= B(0.75);
+            const B Gm2 = log1p_ratio(a2, l2);  // G(-a2)
             B num(0.0);
-            if (any(mid)) num = log_minus_linear(sel(mid, a1, B(0.5)), mid) / a1 + (1 - log1p_ratio(a2, l2));
-            if (!all(ser1 || mid)) num = sel(mid, num, (logP1 + l2) / a1 - log1p_ratio(a2, l2));
+            if (any(mid)) num = log_minus_linear(sel(mid, a1, B(0.5)), mid) / a1 + (1 - Gm2);
+            if (!all(ser1 || mid)) num = sel(mid, num, (logP1 + l2) / a1 - Gm2);
             Gdd = sel(ser1, Gdd, num / (a1 + a2));
         }
         const B H = V02g * s0 * s0 * Gdd * iP1;

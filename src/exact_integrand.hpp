@@ -48,18 +48,6 @@ struct ExactIntegrand {
         return h;
     }
 
-    /// asinh(z)/z for any z: the series below |z| = 1/8
-    static B asinh_ratio(const B& z) {
-        const M small = Math::abs(z) < B(0.125);
-        B r(0.0);
-        if (Math::any(small)) r = asinh_series(z);
-        if (!Math::all(small)) {
-            const B zs = Math::sel(small, B(1.0), z);
-            r = Math::sel(small, r, Math::asinh(zs) / zs);
-        }
-        return r;
-    }
-
     /// w f[u, v], f[u, v] = (f(v) - f(u)) / (v - u) for 0 <= u <= v, without cancellation, given
     /// w_dv = w / (v - u) from an identity of the caller's (no division by the difference);
     /// Su = sqrt(1 + u^2), Sv = sqrt(1 + v^2). f(v) - f(u) = (v - u) (first + asinh part):

@@ -13,24 +13,28 @@
 
 namespace midair::detail {
 
-struct ScalarMath {
+/// On any floating type T (double for the library; tests/test_analytic_reference.cpp runs
+/// the analytic kernel on long double as a higher-precision evaluation of the same formulas).
+template <class T>
+struct ScalarMathOf {
     using mask = bool;
     static bool any(bool m) { return m; }
     static bool all(bool m) { return m; }
-    static double sel(bool m, double a, double b) { return m ? a : b; }
-    static double abs(double x) { return std::fabs(x); }
-    static double max(double a, double b) { return std::max(a, b); }
-    static double sqrt(double x) { return std::sqrt(x); }
-    static std::pair<double, double> sincos(double x) { return {std::sin(x), std::cos(x)}; }
-    static double log1p(double x) { return std::log1p(x); }
-    static double log1p_fast(double x) { return std::log1p(x); }
-    static double asinh(double x) { return std::asinh(x); }
-    static double atan(double x) { return std::atan(x); }
-    static double atanh(double x) { return std::atanh(x); }
+    static T sel(bool m, T a, T b) { return m ? a : b; }
+    static T abs(T x) { return std::fabs(x); }
+    static T max(T a, T b) { return std::max(a, b); }
+    static T sqrt(T x) { return std::sqrt(x); }
+    static std::pair<T, T> sincos(T x) { return {std::sin(x), std::cos(x)}; }
+    static T log1p(T x) { return std::log1p(x); }
+    static T log1p_fast(T x) { return std::log1p(x); }
+    static T asinh(T x) { return std::asinh(x); }
+    static T atan(T x) { return std::atan(x); }
+    static T atanh(T x) { return std::atanh(x); }
     /// atan(y/x) for x > 0 (glibc's atan2 costs 16 ns here against 10 for the division and
     /// atan; half an ulp more, in the argument, whose condition in atan is below 1)
-    static double atan2(double y, double x) { return x > 0 ? std::atan(y / x) : std::atan2(y, x); }
+    static T atan2(T y, T x) { return x > 0 ? std::atan(y / x) : std::atan2(y, x); }
 };
+using ScalarMath = ScalarMathOf<double>;
 
 /// The analytic model on one launch (analytic.cpp).
 using ScalarAnalytic = scalar_kernel::AnalyticKernel<double, ScalarMath>;

@@ -64,20 +64,6 @@ TEST(AnalyticReference, AroundTheAscentSeriesSwitch) {
 // half an eps of its own. Over 2*10^7 such launches the worst measured 3.8, 1.5, 9.5, 4.9,
 // 4.9, 8.8, 9.4 eps (x_as near theta0 = 88 deg); 16 eps is 1.7 times the worst; the
 // session-start code of 2026-12-16 measured 27 eps in H and theta_d and fails it.
-struct LongDoubleMath {
-    using L = long double;
-    using mask = bool;
-    static bool any(bool m) { return m; }
-    static bool all(bool m) { return m; }
-    static L sel(bool m, L a, L b) { return m ? a : b; }
-    static L abs(L x) { return std::fabs(x); }
-    static L sqrt(L x) { return std::sqrt(x); }
-    static L log1p(L x) { return std::log1p(x); }
-    static L log1p_fast(L x) { return std::log1p(x); }
-    static L atan(L x) { return std::atan(x); }
-    static L atanh(L x) { return std::atanh(x); }
-    static L atan2(L y, L x) { return std::atan2(y, x); }
-};
 TEST(AnalyticReference, WholeDomainAgainstLongDouble) {
     if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "long double has no more bits than double here";
     using LD = long double;
@@ -96,7 +82,7 @@ TEST(AnalyticReference, WholeDomainAgainstLongDouble) {
         double o[7];
         LD r[7];
         detail::ScalarAnalytic::solve(v0, sc.s, sc.c, k, 9.81, t89, o);
-        detail::scalar_kernel::AnalyticKernel<LD, LongDoubleMath>::solve(v0, sc.s, sc.c, k, 9.81, t89, r);
+        detail::scalar_kernel::AnalyticKernel<LD, detail::ScalarMathOf<LD>>::solve(v0, sc.s, sc.c, k, 9.81, t89, r);
         const LD scale = LD(v0) * v0 / 9.81;
         for (int j = 0; j < 7; ++j) {
             if (std::isinf(r[j])) {  // x_as for k = 0

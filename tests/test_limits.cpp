@@ -177,15 +177,25 @@ TEST(Helpers, LogDividedDifferenceSeries) {
     }
 }
 
-// The exact model's asinh(z)/z (exact_integrand.hpp) on both sides of its series switch at
-// |z| = 1/8, against std::asinh where the quotient is accurate (4 eps: two roundings of
-// std::asinh and the division, and the series' few).
+// The exact model's asinh(z)/z series (exact_integrand.hpp, used below |z| = 1/8) against
+// std::asinh where the quotient is accurate (4 eps: two roundings of std::asinh and the
+// division, and the series' few).
 TEST(Helpers, ExactAsinhRatioBothBranches) {
-    EXPECT_EQ(detail::ScalarExact::asinh_ratio(0.0), 1.0);
-    for (double z : {1e-8, 0.01, 0.1, 0.1249, 0.125, 0.1251, 0.5, 3.0, 1e8}) {
+    EXPECT_EQ(detail::ScalarExact::asinh_series(0.0), 1.0);
+    for (double z : {1e-8, 0.01, 0.1, 0.1249}) {
         const double want = std::asinh(z) / z;
-        EXPECT_NEAR(detail::ScalarExact::asinh_ratio(z), want, 4 * eps * want) << z;
-        EXPECT_NEAR(detail::ScalarExact::asinh_ratio(-z), want, 4 * eps * want) << -z;
+        EXPECT_NEAR(detail::ScalarExact::asinh_series(z), want, 4 * eps * want) << z;
+        EXPECT_NEAR(detail::ScalarExact::asinh_series(-z), want, 4 * eps * want) << -z;
+    }
+    // w f[u, v] on both sides of the switch (z = (v - u) sigma from below to above 1/8 and far
+    // beyond), against (f(v) - f(u)) / (v - u) in long double (f(u) = u sqrt(1 + u^2) + asinh
+    // u; its cancellation here is at most v / (v - u) < 40, which long double's 11 more bits
+    // absorb), w = 3, w_dv = w / (v - u): 8 eps (the quotients, and w_dv's own rounding)
+    auto f = [](long double u) { return u * std::sqrt(1 + u * u) + std::asinh(u); };
+    for (auto [u, v] : {std::pair{0.9, 1.0}, {0.8, 1.0}, {0.7, 1.0}, {0.5, 1.0}, {0.0, 0.1}, {0.0, 2.0}, {1.0, 30.0}, {50.0, 57.0}}) {
+        const long double want = 3 * (f(v) - f(u)) / ((long double)v - u);
+        const double got = detail::ScalarExact::f_divdiff_times(u, std::sqrt(1 + u * u), v, std::sqrt(1 + v * v), 3.0, 3.0 / (v - u));
+        EXPECT_NEAR(got, double(want), 8 * eps * double(want)) << u << " " << v;
     }
 }
 
