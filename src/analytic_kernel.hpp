@@ -74,13 +74,63 @@ struct AnalyticKernel {
     static B log1p_ratio(const B& x) { return log1p_ratio(x, Math::log1p_fast(x)); }
 
     /// F(m) = atan(sqrt m)/sqrt m for m > 0, atanh(sqrt -m)/sqrt -m for -1 < m < 0, 1 at 0.
-    /// So arctan(b z)/b = z F(b^2 z^2) for b real or imaginary. For |m| < 1/16 the series
-    /// sum (-m)^n/(2n+1) to n = 14 in Horner form (the tail is below 16^-15/31 < 1e-19).
-    /// The closed forms' numerators share one square root and one division by it: a lane
-    /// takes atan(s), atanh(s) or (with Near, for m < -1/2, 1 + m given as onepm) atanh(s) =
-    /// log1p(2 s (1 + s) / (1 + m)) / 2, which loses nothing to 1 + m.
+    /// So arctan(b z)/b = z F(b^2 z^2) for b real or imaginary. Two formulations, the
+    /// policy's choice (Math::per_lane_tables), each measured where it is used
+    /// (docs/performance.md): the tabled one on AVX-512 lanes (a lookup of 16 entries per
+    /// lane is one instruction; 0.94x the kernel's time on mixed lanes) and on double
+    /// (0.97-0.98x the scalar kernel); the branches on SSE2 and AVX2 lanes (whose lookup is a
+    /// gather: 1.03-1.05x on coherent lanes) and on long double (the tests' higher-precision
+    /// evaluation, which a table of doubles would cap). Near: for m < -1/2, 1 + m is given as
+    /// onepm, and atanh(s) = log1p(2 s (1 + s) / (1 + m)) / 2 loses nothing to it.
     template <bool Near>
     static B atan_ratio_m(const B& m, const B& onepm) {
+        if constexpr (Math::per_lane_tables) return atan_ratio_tabled<Near>(m, onepm);
+        else return atan_ratio_branches<Near>(m, onepm);
+    }
+
+    /// F by the same operations on every lane (no lane pays for another's branch): for
+    /// -1/2 <= m <= 1 the polynomial of f_table (analytic_constants.hpp) for m's interval,
+    /// its coefficients looked up per lane; above 1 from x = 1/m, since atan(s) = pi/2 -
+    /// atan(1/s) gives F(m) = sqrt(x) (pi/2 - sqrt(x) F(x)) (the difference at least half of
+    /// pi/2: it loses at most a bit). Worst against long double 0.86 ulp on the table, 1.7
+    /// above it (tests/test_limits.cpp). Lanes below m = -1/2 (tiny angles under heavy drag)
+    /// take the closed form.
+    template <bool Near>
+    static B atan_ratio_tabled(const B& m, const B& onepm) {
+        const M big = m > B(1.0);
+        B x = m, im(0.0);
+        if (any(big)) {
+            im = 1 / sel(big, m, B(1.0));
+            x = sel(big, im, m);
+        }
+        // interval i = round(8 (x + 1/2)) in 0..12 as the low bits of 2^52 + i; its centre
+        // m_i = i/8 - 1/2 and t = 16 (x - m_i) exactly (Sterbenz, or m_i = 0)
+        const B yi = (Math::min(Math::max(x, B(-0.5)), B(1.0)) + 0.5) * 8 + 0x1p52;
+        const B t = (x - ((yi - 0x1p52) * 0.125 - 0.5)) * 16;
+        B h = Math::lookup16(f_table.c[FTable::degree], yi);
+        for (int k = FTable::degree - 1; k >= 0; --k) h = h * t + Math::lookup16(f_table.c[k], yi);
+        B r = h;
+        if (any(big)) {
+            const B rx = Math::sqrt(im);
+            r = sel(big, rx * (std::numbers::pi / 2 - rx * h), r);
+        }
+        const M low = m < B(-0.5);
+        if (any(low)) {
+            const B s = Math::sqrt(sel(low, -m, B(0.25)));
+            B num;
+            if constexpr (Near) num = 0.5 * Math::log1p_fast(2 * s * (1 + s) / onepm);
+            else num = Math::atanh(s);
+            r = sel(low, num / s, r);
+        }
+        return r;
+    }
+
+    /// F by branches: for |m| < 1/16 the series sum (-m)^n/(2n+1) to n = 14 in Horner form
+    /// (the tail is below 16^-15/31 < 1e-19); beyond it the closed forms, whose numerators
+    /// share one square root and one division by it: a lane takes atan(s), atanh(s) or (with
+    /// Near, for m < -1/2) the log1p form.
+    template <bool Near>
+    static B atan_ratio_branches(const B& m, const B& onepm) {
         const M small = Math::abs(m) < B(0.0625);
         B r(0.0);
         if (any(small)) {

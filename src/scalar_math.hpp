@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <utility>
 
 #define MIDAIR_SIMD_NS scalar_kernel
@@ -23,6 +26,17 @@ struct ScalarMathOf {
     static T sel(bool m, T a, T b) { return m ? a : b; }
     static T abs(T x) { return std::fabs(x); }
     static T max(T a, T b) { return std::max(a, b); }
+    static T min(T a, T b) { return std::min(a, b); }
+    /// F(m) of the analytic kernel by its table on double (0.97-0.98x the scalar kernel's
+    /// time against the branches, bench/kernel_ab_scalar.cpp); by the branches on long
+    /// double, whose closed forms keep its extra bits (the tests' reference evaluation)
+    static constexpr bool per_lane_tables = std::is_same_v<T, double>;
+    static T lookup16(const double* row, T yi) {  // row[i], i the low four bits of yi = 2^52 + i
+        const double d = double(yi);
+        std::uint64_t bits;
+        std::memcpy(&bits, &d, sizeof bits);  // (no std::bit_cast in the web build's libc++ 14)
+        return row[bits & 15];
+    }
     static T sqrt(T x) { return std::sqrt(x); }
     static std::pair<T, T> sincos(T x) { return {std::sin(x), std::cos(x)}; }
     static T log1p(T x) { return std::log1p(x); }

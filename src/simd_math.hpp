@@ -10,7 +10,10 @@
 //    _ZGVdN4v_ for AVX2, _ZGVeN8v_ for AVX-512): atan, atanh, atan2, asinh, and log1p_fast
 //    (the exact model's integrands, two rare branches of the analytic lanes), each
 //    1.8-2.7x faster than xsimd's
-//    (bench/simd_functions.cpp; docs/performance.md has the table).
+//    (bench/simd_functions.cpp; docs/performance.md has the table);
+//  * lookup16, a table row's entry per lane for the analytic kernel's tabled F(m): one
+//    vpermt2pd on AVX-512. Without AVX-512 it would be a gather (AVX2: measured 0.99x on
+//    mixed lanes, 1.03-1.05x on coherent ones), so SSE2 and AVX2 keep F's branches.
 // tests/test_batch.cpp and tests/test_exact.cpp hold every lane against the scalar code
 // and the high-precision references on every instruction set.
 #pragma once
@@ -53,7 +56,19 @@ struct SimdMath {
     static B sel(const mask& m, const B& a, const B& b) { return xsimd::select(m, a, b); }
     static B abs(const B& x) { return xsimd::abs(x); }
     static B max(const B& a, const B& b) { return xsimd::max(a, b); }
+    static B min(const B& a, const B& b) { return xsimd::min(a, b); }
     static B sqrt(const B& x) { return xsimd::sqrt(x); }
+#if defined(__AVX512F__)
+    /// row[i] on each lane, i the low four bits of yi's representation (yi = 2^52 + i): one
+    /// vpermt2pd from the row's 16 entries, so the analytic kernel's F takes its tabled form
+    static constexpr bool per_lane_tables = B::size == 8;
+    static B lookup16(const double* row, const B& yi) {
+        return B(_mm512_permutex2var_pd(_mm512_load_pd(row), _mm512_castpd_si512(yi), _mm512_load_pd(row + 8)));
+    }
+#else
+    static constexpr bool per_lane_tables = false;
+    static B lookup16(const double*, const B&);  // not used without AVX-512
+#endif
     static std::pair<B, B> sincos(const B& x) { return xsimd::sincos(x); }
     /// xsimd's log1p (0.8 ulp) where a result inherits the call's ulps (the analytic lanes)
     static B log1p(const B& x) { return xsimd::log1p(x); }

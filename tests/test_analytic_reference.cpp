@@ -8,9 +8,11 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "angles.hpp"
 #include "midair/analytic.hpp"
+#include "midair/batch.hpp"
 #include "reference.hpp"
 #include "scalar_math.hpp"
 
@@ -64,39 +66,91 @@ TEST(AnalyticReference, AroundTheAscentSeriesSwitch) {
 // half an eps of its own. Over 2*10^7 such launches the worst measured 3.8, 1.5, 9.5, 4.9,
 // 4.9, 8.8, 9.4 eps (x_as near theta0 = 88 deg); 16 eps is 1.7 times the worst; the
 // session-start code of 2026-12-16 measured 27 eps in H and theta_d and fails it.
-TEST(AnalyticReference, WholeDomainAgainstLongDouble) {
-    if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "long double has no more bits than double here";
+/// A launch of the whole-domain samples and the long-double kernel's seven values for it.
+struct LdCase {
+    double v0, deg, k;
+    std::array<long double, 7> r;
+};
+
+/// n launches over the whole domain (see below), each with the long-double evaluation
+std::vector<LdCase> long_double_cases(int n, unsigned seed) {
     using LD = long double;
-    std::mt19937_64 rng(20261216);
+    std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> U(0, 1);
     const detail::Tan89& t89 = detail::tan89_constants();
-    std::array<double, 7> worst{};
-    for (int n = 0; n < 500000;) {
+    std::vector<LdCase> cases;
+    while (int(cases.size()) < n) {
         const double v0 = std::pow(10, -2 + 6 * U(rng)), p = U(rng) < 0.02 ? 0 : std::pow(10, -12 + 20 * U(rng)), u = U(rng);
         double deg = u < 0.1 ? std::pow(10, -10 + 11 * U(rng)) : (u < 0.2 ? 90 - std::pow(10, -8 + 9 * U(rng)) : 90 * U(rng));
         deg = std::clamp(deg, 1e-10, 90.0);
         const double k = p / (v0 * v0);
         if (k != 0 && k * v0 * v0 < 1e-200) continue;
-        ++n;
         const detail::SinCos sc = detail::sincos_deg(deg);
+        LdCase c{v0, deg, k, {}};
+        detail::scalar_kernel::AnalyticKernel<LD, detail::ScalarMathOf<LD>>::solve(v0, sc.s, sc.c, k, 9.81, t89, c.r.data());
+        cases.push_back(c);
+    }
+    return cases;
+}
+
+/// o's error against the long-double values in eps: relative, absolute against V0^2/g where
+/// the value is 0 and for the lengths that vanish at 90 deg (L, x_a, x_as); inf == inf is 0
+double ld_error(double o, long double r, double v0, int j) {
+    if (std::isinf(r)) return o == double(r) ? 0 : std::numeric_limits<double>::infinity();
+    const long double scale = (long double)v0 * v0 / 9.81, d = std::fabs(o - r);
+    double e = double(r != 0 ? d / std::fabs(r) : d / scale);
+    if (j == 0 || j == 1 || j == 6) e = std::min(e, double(d / scale));
+    return e / eps;
+}
+
+TEST(AnalyticReference, WholeDomainAgainstLongDouble) {
+    if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "long double has no more bits than double here";
+    const detail::Tan89& t89 = detail::tan89_constants();
+    std::array<double, 7> worst{};
+    for (const LdCase& c : long_double_cases(500000, 20261216)) {
+        const detail::SinCos sc = detail::sincos_deg(c.deg);
         double o[7];
-        LD r[7];
-        detail::ScalarAnalytic::solve(v0, sc.s, sc.c, k, 9.81, t89, o);
-        detail::scalar_kernel::AnalyticKernel<LD, detail::ScalarMathOf<LD>>::solve(v0, sc.s, sc.c, k, 9.81, t89, r);
-        const LD scale = LD(v0) * v0 / 9.81;
+        detail::ScalarAnalytic::solve(c.v0, sc.s, sc.c, c.k, 9.81, t89, o);
         for (int j = 0; j < 7; ++j) {
-            if (std::isinf(r[j])) {  // x_as for k = 0
-                EXPECT_EQ(o[j], double(r[j]));
-                continue;
-            }
-            const LD d = std::fabs(o[j] - r[j]);
-            double e = double(r[j] != 0 ? d / std::fabs(r[j]) : d / scale);
-            if (j == 0 || j == 1 || j == 6) e = std::min(e, double(d / scale));  // lengths that vanish at 90 deg: absolute
-            EXPECT_LE(e, 16 * eps) << test::names[j] << " v0=" << v0 << " angle=" << deg << " k=" << k;
+            const double e = ld_error(o[j], c.r[j], c.v0, j);
+            EXPECT_LE(e, 16) << test::names[j] << " v0=" << c.v0 << " angle=" << c.deg << " k=" << c.k;
             worst[j] = std::max(worst[j], e);
         }
     }
-    for (int i = 0; i < 7; ++i) std::printf("analytic vs long double, 5e5 launches: worst %-12s %.2f eps\n", test::names[i], worst[i] / eps);
+    for (int i = 0; i < 7; ++i) std::printf("analytic vs long double, 5e5 launches: worst %-12s %.2f eps\n", test::names[i], worst[i]);
+}
+
+// The batch path's lanes on every instruction set this CPU runs against the same long-double
+// evaluation (2*10^5 launches of the same distribution, their own seed): the AVX-512 lanes
+// take F(m) from its per-lane coefficient table (src/analytic_constants.hpp), the others by
+// branches, so this holds the table over the whole domain. Same budget, 16 eps: over
+// 2*10^7 launches the AVX-512 lanes measured at most WORST_AVX512 eps.
+TEST(AnalyticReference, BatchLanesOverTheWholeDomainAgainstLongDouble) {
+    if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "long double has no more bits than double here";
+    const std::vector<LdCase> cases = long_double_cases(200000, 20261217);
+    const std::size_t n = cases.size();
+    std::vector<double> v0(n), deg(n), k(n), o[7];
+    std::vector<LaneStatus> st(n);
+    for (std::size_t i = 0; i < n; ++i) v0[i] = cases[i].v0, deg[i] = cases[i].deg, k[i] = cases[i].k;
+    for (auto& x : o) x.assign(n, 0);
+    const SimdIsa best = set_batch_isa(SimdIsa::avx512);
+    for (SimdIsa isa : {SimdIsa::scalar, SimdIsa::sse2, SimdIsa::avx2, SimdIsa::avx512}) {
+        if (static_cast<int>(isa) > static_cast<int>(best)) continue;
+        ASSERT_EQ(set_batch_isa(isa), isa);
+        ASSERT_EQ(solve_batch({v0, deg, k, 9.81}, {o[0], o[1], o[2], o[3], o[4], o[5], o[6], st}, Model::analytic), n);
+        std::array<double, 7> worst{};
+        for (std::size_t i = 0; i < n; ++i) {
+            ASSERT_EQ(st[i], LaneStatus::ok) << i;
+            for (int j = 0; j < 7; ++j) {
+                const double e = ld_error(o[j][i], cases[i].r[j], v0[i], j);
+                EXPECT_LE(e, 16) << to_string(isa) << " " << test::names[j] << " v0=" << v0[i] << " angle=" << deg[i] << " k=" << k[i];
+                worst[j] = std::max(worst[j], e);
+            }
+        }
+        std::printf("batch %-6s vs long double, 2e5 launches: worst L %.2f  x_a %.2f  H %.2f  T %.2f  t_a %.2f  theta_d %.2f  x_as %.2f eps\n",
+                    to_string(isa), worst[0], worst[1], worst[2], worst[3], worst[4], worst[5], worst[6]);
+    }
+    set_batch_isa(best);
 }
 
 // The paper's own k -> 0 check (section 4): V0 = 80 m/s, 45 deg, k = 1e-13, where the

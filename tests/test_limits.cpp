@@ -3,10 +3,13 @@
 // sides of each branch switch.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include "midair/midair.hpp"
 #include "reference.hpp"
@@ -139,22 +142,65 @@ TEST(Rk4, ConvergesAtFourthOrder) {
     EXPECT_NEAR(pts.back().y, 0, 1e-6);
 }
 
-// The helper F(m) = arctan(sqrt m)/sqrt m (atanh for m < 0) against std::complex, on both
-// sides of its series switch at |m| = 1/16 and of the sign change at 0.
-TEST(Helpers, AtanRatioBothBranches) {
-    for (double m : {-0.9, -0.07, -0.0625, -0.05, -1e-9, 0.0, 1e-9, 0.05, 0.0625, 0.07, 3.0, 1e6}) {
+// The helper F(m) = arctan(sqrt m)/sqrt m (atanh for m < 0) in both of its formulations:
+// the tabled one (per-lane coefficients; the scalar and AVX-512 kernels) and the branches
+// (series below |m| = 1/16, closed forms beyond; SSE2, AVX2, long double).
+struct BranchMath : detail::ScalarMath {
+    static constexpr bool per_lane_tables = false;
+};
+using TabledF = detail::scalar_kernel::AnalyticKernel<double, detail::ScalarMath>;
+using BranchF = detail::scalar_kernel::AnalyticKernel<double, BranchMath>;
+
+// Against std::complex, on both sides of the series switch at |m| = 1/16, of the sign
+// change at 0, of the table's ends (-1/2 and 1) and of an interval's edge (1/16).
+template <class K>
+void atan_ratio_both_branches() {
+    for (double m : {-0.9, -0.5, -0.07, -0.0625, -0.05, -1e-9, 0.0, 1e-9, 0.05, 0.0625, 0.07, 1.0, 1.0 + 2 * eps, 3.0, 1e6}) {
         std::complex<double> b = std::sqrt(std::complex<double>(m));
         double want = m == 0 ? 1.0 : (std::atan(b) / b).real();
-        EXPECT_NEAR(detail::ScalarAnalytic::atan_ratio(m), want, 4 * eps * want) << m;
+        EXPECT_NEAR(K::atan_ratio(m), want, 4 * eps * want) << m;
         // the same from 1 + m (exact for these m): below m = -1/2 by the log1p form
-        EXPECT_NEAR(detail::ScalarAnalytic::atan_ratio_1pm(1 + m), want, 4 * eps * want) << m;
+        EXPECT_NEAR(K::atan_ratio_1pm(1 + m), want, 4 * eps * want) << m;
     }
+    EXPECT_EQ(K::atan_ratio(0.0), 1.0);  // the parabola's limit exactly
+    EXPECT_TRUE(std::isnan(K::atan_ratio(std::numeric_limits<double>::quiet_NaN())));
     // near m = -1, where only 1 + m carries the information: F = atanh(w)/w, w = sqrt(-m)
     for (double d : {1e-300, 1e-12, 0.01, 0.3}) {
         // atanh(w) = log((1 + w)^2 / (1 - w^2)) / 2 = log1p(w) - log(d)/2, no cancellation
         long double w = std::sqrt(1.0L - d), want = (std::log1p(w) - std::log((long double)d) / 2) / w;
-        EXPECT_NEAR(detail::ScalarAnalytic::atan_ratio_1pm(d), double(want), 4 * eps * double(want)) << d;
+        EXPECT_NEAR(K::atan_ratio_1pm(d), double(want), 4 * eps * double(want)) << d;
     }
+}
+TEST(Helpers, AtanRatioBothBranches) {
+    atan_ratio_both_branches<TabledF>();
+    atan_ratio_both_branches<BranchF>();
+}
+
+// The tabled F over its whole range against long double's atan / atanh (11 more bits):
+// 10^6 random m in [-1/2, 1] (the table) and 10^6 log-uniform in (1, 1e12] (by x = 1/m).
+// Measured: 0.86 and 1.72 ulp (the branches: 1.44 and 1.17). On the table the error is the
+// coefficients' rounding (0.39 ulp with the sum in long double) and Horner's (terms fall by
+// ~30 from one power of t to the next, so about its last step's half ulp); above 1, the
+// rounding of 1/m and its square root. 2 and 3 ulp; a coefficient of t^2 changed by 1e-12 of
+// itself (1e-15 absolute, ~4 ulp at t = 1) fails the first.
+TEST(Helpers, FTableAgainstLongDouble) {
+    auto F = [](long double m) {
+        if (m == 0) return 1.0L;
+        const long double s = std::sqrt(std::fabs(m));
+        return m > 0 ? std::atan(s) / s : std::atanh(s) / s;
+    };
+    std::mt19937_64 rng(20261216);
+    std::uniform_real_distribution<double> U(0, 1);
+    double worst_table = 0, worst_above = 0;
+    for (int n = 0; n < 2000000; ++n) {
+        const bool table = n < 1000000;
+        const double m = table ? -0.5 + 1.5 * U(rng) : std::pow(10.0, 12 * U(rng));
+        const long double want = F(m);
+        const double e = double(std::fabs(TabledF::atan_ratio(m) - want) / want) / eps;
+        ASSERT_LE(e, table ? 2.0 : 3.0) << "m=" << m;
+        (table ? worst_table : worst_above) = std::max(table ? worst_table : worst_above, e);
+    }
+    std::printf("tabled F vs long double: worst %.2f ulp on [-1/2, 1], %.2f ulp above 1\n", worst_table, worst_above);
 }
 
 // phi(a) = -log(1 - a) - a by its series in z = a/(2 - a) against long double's log1p (11
