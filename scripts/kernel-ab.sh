@@ -37,6 +37,9 @@ sed -i 's/^#pragma once$//' "$work"/A/*.hpp "$work"/B/*.hpp
 # the scalar instantiation of each side in namespaces of its own
 for s in A B; do
     sed -i "s/scalar_kernel/scalar_kernel_$s/g; s/^namespace midair::detail {/namespace midair::detail::scalar_policy_$s {/" "$work/$s/scalar_math.hpp"
+    # before 4b9b63f the scalar policy was the class ScalarMath, not the template ScalarMathOf
+    grep -q ScalarMathOf "$work/$s/scalar_math.hpp" ||
+        printf 'namespace midair::detail::scalar_policy_%s { template <class> using ScalarMathOf = ScalarMath; }\n' "$s" >>"$work/$s/scalar_math.hpp"
 done
 # the library's names of older revisions (log1p_integrand became log1p_fast)
 sed -i 's/log1p_integrand/log1p_fast/g' "$work"/A/*.hpp
