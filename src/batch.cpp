@@ -129,9 +129,21 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
             }
         }
     };
+    // never ok with a non-finite output: the domain is meant to exclude it (the property
+    // tests walk its boundary), and should a lane still overflow it is invalid, not ok. The
+    // SIMD analytic kernels test their own lanes (analytic_simd.hpp); this, every other lane.
+    auto finite_check = [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t i = lo; i < hi; ++i)
+            if (out.status[i] == LaneStatus::ok &&
+                !(std::isfinite(out.range[i]) && std::isfinite(out.apex_x[i]) && std::isfinite(out.max_height[i]) &&
+                  std::isfinite(out.flight_time[i]) && std::isfinite(out.ascent_time[i]) && std::isfinite(out.impact_angle[i]) &&
+                  (std::isfinite(out.asymptote_x[i]) || (out.asymptote_x[i] == std::numeric_limits<double>::infinity() && (in.k[i] == 0 || model == Model::parabolic || model == Model::chudinov2014 || (!in.wind.empty() && in.wind[i] != 0))))))
+                invalid(i);
+    };
     auto lanes = [&](std::size_t lo, std::size_t hi) {
         if (isa == SimdIsa::scalar) {
             scalar_lanes(lo, hi);
+            finite_check(lo, hi);
         } else {
             // SIMD over runs of lanes with one g (all of them when g is shared)
             for (std::size_t a = lo; a < hi;) {
@@ -143,21 +155,16 @@ std::size_t solve_batch(const BatchInput& in, const BatchOutput& out, Model mode
                 }
                 BatchInput run = in;
                 run.g = g_of(a);
-                scalar_lanes(a + analytic_simd(isa, run, out, a, b), b);
+                const std::size_t tail = a + analytic_simd(isa, run, out, a, b);
+                scalar_lanes(tail, b);
+                finite_check(tail, b);
                 a = b;
             }
             // the analytic model's scalar code refuses a height or a wind
-            for (std::size_t i = lo; i < hi; ++i)
-                if ((!in.height.empty() && in.height[i] != 0) || (!in.wind.empty() && in.wind[i] != 0)) invalid(i);
+            if (!in.height.empty() || !in.wind.empty())
+                for (std::size_t i = lo; i < hi; ++i)
+                    if ((!in.height.empty() && in.height[i] != 0) || (!in.wind.empty() && in.wind[i] != 0)) invalid(i);
         }
-        // never ok with a non-finite output: the domain is meant to exclude it (the property
-        // tests walk its boundary), and should a lane still overflow it is invalid, not ok
-        for (std::size_t i = lo; i < hi; ++i)
-            if (out.status[i] == LaneStatus::ok &&
-                !(std::isfinite(out.range[i]) && std::isfinite(out.apex_x[i]) && std::isfinite(out.max_height[i]) &&
-                  std::isfinite(out.flight_time[i]) && std::isfinite(out.ascent_time[i]) && std::isfinite(out.impact_angle[i]) &&
-                  (std::isfinite(out.asymptote_x[i]) || (out.asymptote_x[i] == std::numeric_limits<double>::infinity() && (in.k[i] == 0 || model == Model::parabolic || model == Model::chudinov2014 || (!in.wind.empty() && in.wind[i] != 0))))))
-                invalid(i);
     };
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     // a thread costs ~100 us to start and join here (docs/performance.md): worth it when its
