@@ -58,14 +58,6 @@ TEST(AnalyticReference, AroundTheAscentSeriesSwitch) {
     for (int i = 0; i < 7; ++i) std::printf("analytic near the ascent's series switch: worst %-12s %.2f eps\n", test::names[i], worst[i] / eps);
 }
 
-// The implementation against the same formulas in long double (x86's 64-bit mantissa: 11
-// more bits, so that the rounding a cancellation amplifies is measured, where no reference
-// table has a launch): 5*10^5 launches drawn over the whole domain (V0 1e-2..1e4 m/s, p
-// 1e-12..1e8 and 0, angles uniform or log-close to 0 and 90 deg). The long double
-// evaluation shares the double coefficient tables and the constants of 89 deg, worth up to
-// half an eps of its own. Over 2*10^7 such launches the worst measured 3.8, 1.5, 9.5, 4.9,
-// 4.9, 8.8, 9.4 eps (x_as near theta0 = 88 deg); 16 eps is 1.7 times the worst; the
-// session-start code of 2026-12-16 measured 27 eps in H and theta_d and fails it.
 /// A launch of the whole-domain samples and the long-double kernel's seven values for it.
 struct LdCase {
     double v0, deg, k;
@@ -103,6 +95,15 @@ double ld_error(double o, long double r, double v0, int j) {
     return e / eps;
 }
 
+// The implementation against the same formulas in long double (x86's 64-bit mantissa: 11
+// more bits, so that the rounding a cancellation amplifies is measured, where no reference
+// table has a launch): 5*10^5 launches drawn over the whole domain (V0 1e-2..1e4 m/s, p
+// 1e-12..1e8 and 0, angles uniform or log-close to 0 and 90 deg). The long double
+// evaluation shares the double coefficient tables and the constants of 89 deg, worth up to
+// half an eps of its own. Over 2*10^7 such launches the worst measured 3.9, 1.5, 8.2, 4.4,
+// 4.9, 8.8, 9.3 eps (x_as near theta0 = 88 deg; the same with F by its branches; 3.8, 1.5,
+// 9.5, 4.9, 4.9, 8.8, 9.4 on the accuracy fix's own sample); 16 eps is 1.7 times the worst; the
+// session-start code of 2026-12-16 measured 27 eps in H and theta_d and fails it.
 TEST(AnalyticReference, WholeDomainAgainstLongDouble) {
     if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "long double has no more bits than double here";
     const detail::Tan89& t89 = detail::tan89_constants();
@@ -124,7 +125,9 @@ TEST(AnalyticReference, WholeDomainAgainstLongDouble) {
 // evaluation (2*10^5 launches of the same distribution, their own seed): the AVX-512 lanes
 // take F(m) from its per-lane coefficient table (src/analytic_constants.hpp), the others by
 // branches, so this holds the table over the whole domain. Same budget, 16 eps: over
-// 2*10^7 launches the AVX-512 lanes measured at most WORST_AVX512 eps.
+// 2*10^7 such launches the worst measured 4.6, 2.1, 9.5, 4.9, 4.8, 9.2, 9.1 eps on AVX-512
+// lanes (SSE2 and AVX2 the same but x_as 10.0; the scalar lanes 3.8, 1.4, 8.5, 4.4, 4.8,
+// 9.2, 9.1), 1.6 times the worst.
 TEST(AnalyticReference, BatchLanesOverTheWholeDomainAgainstLongDouble) {
     if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "long double has no more bits than double here";
     const std::vector<LdCase> cases = long_double_cases(200000, 20261217);
