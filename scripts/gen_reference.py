@@ -27,7 +27,8 @@ Categories (column `category`): table1, random, small_angle, large_angle, tiny_p
 branch_b4 (4 b1 b2 = 1, where b4 switches between real and imaginary), branch_d2
 (4 d0 d1 = 1), near88 (theta1 = 89 deg, where beta2 of (7) is 0/0 and has a limit),
 k_zero (parabola), vertical, ascent_switch (analytic only: the ascent's root a1 in (0.2,
-0.7), around the kernel's series switch). `height` (exact model from a launch height, its own table):
+0.7), around the kernel's series switch), near88_switch (analytic only: theta0 within
+0.003-0.3 deg of 88 deg, around the switch of beta2's Taylor series). `height` (exact model from a launch height, its own table):
 height, steep, terminal.
 """
 import random
@@ -289,6 +290,16 @@ def cases(kind):
             if 0.2 < ascent_a1(V0, a, k) < 0.7:
                 out.append(("ascent_switch", V0, a, k))
                 n += 1
+        # near88_switch: theta0 within 0.003-0.3 deg of 88 deg, where Delta = tan 89 deg -
+        # tan theta1 is ~0.09-9 on either side: around the kernel's switch (|Delta| = 4) between
+        # the Taylor series of beta2's divided difference and its direct form, which cancels
+        # twice (the former switch at 1/2 gave x_as 11 eps just beyond it). Their own generator.
+        rn = random.Random(20261217)
+        for _ in range(60):
+            V0, p = 10 ** rn.uniform(-1, 3), 10 ** rn.uniform(-12, 3)
+            a = 88 + (1 if rn.random() < 0.5 else -1) * 10 ** rn.uniform(-2.5, -0.5)
+            V0, a = d(V0), d(a)
+            out.append(("near88_switch", V0, a, d(p / V0**2)))
     return [(c[0], d(c[1]), d(c[2]), d(c[3]), d(c[4]) if len(c) > 4 else G) for c in out]
 
 
@@ -364,6 +375,8 @@ def main():
     for cat, V0, a, k, g in cases("analytic" if kind == "chudinov2014" else kind):
         if kind == "chudinov2014" and a == 90.0:
             continue  # the vertical throw: L = x_a = 0, theta_d = -90 by its limit (tested in C++)
+        if kind == "chudinov2014" and cat in ("ascent_switch", "near88_switch"):
+            continue  # they probe switches of midair's analytic kernel, not the 2014 formulas
         vals = fn(V0, a, k, g)
         cells = [mp.nstr(v, 25) if v is not None else "" for v in vals]
         print(f"{cat},{V0!r},{a!r},{k!r},{g!r}," + ",".join(cells), flush=True)

@@ -8,11 +8,13 @@ namespace midair::detail {
 /// the correctly rounded quotient). Built at compile time only (consteval), so no code of
 /// it is compiled for any one instruction set.
 struct KernelTables {
-    double inv[128];       ///< 1/n
-    double two_n_odd[64];  ///< 2n/(2n + 1)
-    consteval KernelTables() : inv{}, two_n_odd{} {
+    double inv[128];             ///< 1/n
+    double two_n_odd[64];        ///< 2n/(2n + 1)
+    double two_over_triple[64];  ///< 2/((j + 1)(j + 2)(j + 3)), the Taylor series of gdd
+    consteval KernelTables() : inv{}, two_n_odd{}, two_over_triple{} {
         for (int n = 1; n < 128; ++n) inv[n] = 1.0 / n;
         for (int n = 1; n < 64; ++n) two_n_odd[n] = 2.0 * n / (2 * n + 1);
+        for (int j = 0; j < 64; ++j) two_over_triple[j] = 2.0 / ((j + 1.0) * (j + 2.0) * (j + 3.0));
     }
 };
 inline constexpr KernelTables kernel_tables{};

@@ -225,23 +225,36 @@ struct AnalyticKernel {
     /// G(a) = -log1p(-a)/a for a < 1.
     static B G(const B& a) { return log1p_ratio(-a); }
 
-    /// Second divided difference g[u, u, v] of gfun, Delta = v - u given separately (exact),
-    /// gv = gfun(v), asinh_u = asinh(u) and S = sqrt(1 + u^2) (shared with the caller).
-    /// For |Delta| < 1/2 (only near theta0 = 88 deg, u ~ 57) by Taylor's series about u, where
-    /// the n-th term is below 720 Delta^5 / (5040 S^7) < 1e-17 by the seventh derivative;
-    /// otherwise directly, losing about eps u / |Delta| < 1e-13 relative.
-    static B gdd(const B& u, const B& S, const B& asinh_u, double gv, const B& Delta) {
-        const M taylor = Math::abs(Delta) < B(0.5);
+    /// Second divided difference g[u, u, v] of gfun, Delta = v - u given separately, gv =
+    /// gfun(v), asinh_u = asinh(u), S = sqrt(1 + u^2) and c = 1/S, s = u/S (shared with the
+    /// caller; S, c, s are sec, cos, sin of theta1). Only near theta0 = 88 deg is Delta small
+    /// (u ~ 57). The direct form ((g(v) - g(u))/Delta - g'(u))/Delta cancels twice: its
+    /// absolute error is about 10 eps / Delta^2 (the values of g ~ 5 lose their ulps to the
+    /// first difference), 40 eps of beta2 = 1 + gdd at Delta = 1/2. So for |Delta| < 4 (0.6
+    /// eps there) Taylor's series about u, every coefficient from a recurrence: with
+    /// g'' = 2 (u/S - 1) and (u/S)' = q = (1 + u^2)^(-3/2),
+    ///   g[u, u, v] = (u/S - 1) + sum_{j>=0} 2 q_j Delta^(j+1) / ((j+1)(j+2)(j+3)),
+    /// q_j the Taylor coefficients of q about u, q_0 = c^3, from (1 + x^2) q' = -3 x q:
+    ///   (1 + u^2)(j + 1) q_(j+1) = -(2j + 3) u q_j - (j + 2) q_(j-1).
+    /// Both roots of the recurrence have modulus 1/S, so it is stable and the terms fall by
+    /// |Delta|/S < 0.08 (u/S - 1 = -c^2/(1 + s), without cancellation); summed to below
+    /// eps/16 (of beta2 ~ 1), <= 14 terms.
+    static B gdd(const B& u, const B& S, const B& c, const B& s, const B& asinh_u, double gv, const B& Delta) {
+        const M taylor = Math::abs(Delta) < B(4.0);
         B r(0.0);
         if (any(taylor)) {
-            const B S2 = S * S, d = Delta;
-            const B g2 = -2 / (S * (S + u));                                           // g''
-            const B f3 = 2 / (S2 * S);                                                 // f'''
-            const B f4 = -6 * u / (S2 * S2 * S);                                       // f''''
-            const B f5 = (24 * u * u - 6) / (S2 * S2 * S2 * S);                        // f^(5)
-            const B f6 = (90 * u - 120 * u * u * u) / (S2 * S2 * S2 * S2 * S);        // f^(6)
-            const B f7 = (90 - 1080 * u * u + 720 * u * u * u * u) / (S2 * S2 * S2 * S2 * S2 * S);
-            r = g2 / 2 + d * (f3 / 6 + d * (f4 / 24 + d * (f5 / 120 + d * (f6 / 720 + d * f7 / 5040))));
+            const B c2 = c * c, d = sel(taylor, Delta, B(0.0));
+            const B step = -c2 * d;  // r_(j+1) = step ((2j+3) u r_j + (j+2) d r_(j-1)) / (j+1), r_j = q_j d^(j+1)
+            B rm1(0.0), rj = c2 * c * d, sum = -c2 / (1 + s);
+            for (int j = 0; j < 40; ++j) {
+                const B term = kernel_tables.two_over_triple[j] * rj;
+                sum += term;
+                if (all(!taylor || Math::abs(term) < B(eps / 16))) break;
+                const B next = step * ((2 * j + 3) * u * rj + (j + 2) * d * rm1) * kernel_tables.inv[j + 1];
+                rm1 = rj;
+                rj = next;
+            }
+            r = sum;
         }
         if (!all(taylor)) {
             const B iSu = 1 / (S + u), iD = 1 / Delta;
@@ -381,13 +394,15 @@ struct AnalyticKernel {
             const B s1 = Math::sqrt(0.5 * (1 + s0)), c1 = sel(drag, c0, B(1.0)) / (2 * s1);
             const B ic1 = 1 / c1;                // = sqrt(1 + u1^2), no square root
             const B u1 = (1 + s0) * ics;
-            // tan 89 - u1 = sin(89 deg - theta1) / (cos 89 deg cos theta1), no cancellation
-            // sin(89 deg - theta1) = c1 cos 1 deg - s1 sin 1 deg: it cancels near theta0 = 88
-            // deg, but there Delta only enters the Taylor series of gdd, whose leading term does
-            // not depend on it, and beta2 = 1 + gdd takes gdd's error times |gdd| < 1e-3
+            // tan 89 - u1 = sin(89 deg - theta1) / (cos 89 deg cos theta1), without the
+            // cancellation of tan 89 - u1; sin(89 deg - theta1) = c1 cos 1 deg - s1 sin 1 deg
+            // still cancels near theta0 = 88 deg, leaving Delta an absolute error of ~1e-14 (an
+            // ulp of c1 cos 1 deg ~ 0.0175 over cos 89 deg c1 ~ 3e-4). There it enters gdd's
+            // series from its second term on (~Delta / (3 u1^3)): below 1e-19 in beta2; beyond
+            // |Delta| = 4 the direct form takes it as g'(u1) / Delta^2 ~ 1e-17.
             const B Delta = (c1 * T89.cos1 - s1 * T89.sin1) / (T89.cos89 * c1);
             const B asinh_u1 = Math::log1p(s1 * (1 + s1 / (1 + c1)) * ic1);  // asinh(tan theta1) = atanh(s1)
-            const B beta2 = 1 + gdd(u1, ic1, asinh_u1, T89.g89, Delta);
+            const B beta2 = 1 + gdd(u1, ic1, c1, s1, asinh_u1, T89.g89, Delta);
             // With beta1 + 2 beta2 u1 = 2/c1 (beta's definition) the argument of F is
             //   m = c1^2 (4 q beta2 - beta1^2)/4 = c1^2 beta2 (P1/c + f1) - 1,
             // so 1 + m = beta2 (P1 / (4 p s1^2) + s1 + c1^2 asinh(u1)), a sum of positive terms

@@ -156,7 +156,7 @@ TEST(Batch, AnalyticLanesWithinUlpBudgetOfScalar) {
 }
 
 // The SIMD kernels meet the scalar model's own accuracy test: the 80-digit mpmath
-// evaluation of (4)-(8), 962 launches, 256 eps (12 eps near the ascent's series switch;
+// evaluation of (4)-(8), 1022 launches, 256 eps (12 eps near the kernel's series switches;
 // tests/test_analytic_reference.cpp). The
 // cases are batched per value of g (the batch shares g), so lanes differ in every branch.
 TEST(Batch, AnalyticSimdAgainstHighPrecisionReference) {
@@ -180,8 +180,11 @@ TEST(Batch, AnalyticSimdAgainstHighPrecisionReference) {
                     }
                     double ref = *c.value[j], v = s.o[j][i];
                     double err = ref == 0 ? std::fabs(v) / (c.launch.v0 * c.launch.v0 / g) : std::fabs(v / ref - 1);
-                    // around the ascent's series switch the scalar test's 12 eps (test_analytic_reference.cpp)
-                    const double tol = c.category == "ascent_switch" ? 12 * eps : 256 * eps;
+                    // around the kernel's switches the scalar tests' 12 eps, x_as 6 near 88 deg
+                    // (test_analytic_reference.cpp)
+                    const double tol = c.category == "ascent_switch" ? 12 * eps
+                                       : c.category == "near88_switch" ? (j == 6 ? 6 : 12) * eps
+                                                                       : 256 * eps;
                     EXPECT_LE(err, tol) << to_string(isa) << " " << c.category << " " << test::names[j] << " v0=" << c.launch.v0
                                               << " angle=" << c.launch.angle_deg << " k=" << c.launch.k;
                     worst[j] = std::max(worst[j], err / eps);

@@ -12,8 +12,8 @@
 // reproduces the vertical throw, theta0 -> 0 stays finite, and the removable 0/0 of (7)
 // at theta0 = 88 deg (where theta1 = 89 deg) is evaluated by its Taylor series.
 // Accuracy of this implementation against an 80-digit evaluation of the formulas as
-// printed: at most 6 eps (1.3e-15) relative on every output over 962 launches that span
-// the domain, 600 of them at random, 120 around a series switch (measured in
+// printed: at most 6 eps (1.3e-15) relative on every output over 1022 launches that span
+// the domain, 600 of them at random, 180 around the kernel's series switches (measured in
 // tests/test_analytic_reference.cpp; docs/accuracy.md has the table), and at most 9.5 eps
 // against the same formulas in long double over 2e7 launches drawn over the domain.
 //
