@@ -3,9 +3,10 @@
 // told from this VM's drift, which moves a run's absolute times by up to 30 % and even two
 // identical binaries' by 10 % (docs/performance.md). Built and run by scripts/kernel-ab.sh,
 // which puts one revision's src/analytic_kernel.hpp, src/exact_integrand.hpp and
-// src/simd_math.hpp in A/ and the working tree's in B/ (kernel_ab_scalar.cpp, compiled without
-// the vector flags as the library's analytic.cpp, times the scalar instantiations) (the #pragma once lines removed, so
+// src/simd_math.hpp in A/ and the working tree's in B/ (the #pragma once lines removed, so
 // that identical copies are still read twice), each compiled into a namespace of its own.
+// The scalar instantiations are timed by kernel_ab_scalar.cpp, compiled without this file's
+// vector flags, as the library's analytic.cpp is.
 //
 // Inputs: the benchmarks' launches (bench/bench_launches.hpp, 27: three balls, 5-85 deg), as
 //  * mixed:   4096 lanes cycling through the 27, so neighbouring lanes differ (as

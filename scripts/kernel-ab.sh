@@ -56,6 +56,10 @@ flags=(-std=c++20 -O3 -DNDEBUG -ffp-contract=off -Wall -Wextra -Wno-uninitialize
 g++ "${flags[@]}" -c bench/kernel_ab_scalar.cpp -o "$work/scalar.o"  # without vector flags, as analytic.cpp
 g++ "${flags[@]}" "${arch[@]}" bench/kernel_ab.cpp "$work/scalar.o" -o "$work/kernel-ab" build/libmidair.a -lbenchmark -lpthread "${mvec[@]}"
 
+[ -n "$("$work/kernel-ab" --benchmark_list_tests --benchmark_filter="$filter" 2>/dev/null)" ] || {
+    echo "kernel-ab.sh: FILTER = $filter: matches none of the benchmarks ($(tr '\n' ' ' < <("$work/kernel-ab" --benchmark_list_tests)| sed 's/ $//'))" >&2
+    exit 2
+}
 "$work/kernel-ab" --benchmark_repetitions="$reps" --benchmark_enable_random_interleaving=true --benchmark_min_time=0.05 --benchmark_filter="$filter" \
     --benchmark_format=json >"$work/out.json" 2>/dev/null
 python3 - "$work/out.json" <<'EOF'
